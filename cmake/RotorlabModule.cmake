@@ -1,0 +1,42 @@
+# Warnings as errors on our own targets only; third-party headers come in as SYSTEM includes.
+set(ROTORLAB_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wshadow)
+
+function(rotorlab_target_defaults target)
+  target_compile_options(${target} PRIVATE ${ROTORLAB_WARNINGS})
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  if(ROTORLAB_SANITIZE)
+    target_compile_options(${target} PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer
+                                            -fno-sanitize-recover=undefined)
+    target_link_options(${target} PUBLIC -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+# rotorlab_add_module(NAME SOURCES a.cc b.cc DEPS other_module ...)
+# Creates library target rotorlab_<NAME> with alias rotorlab::<NAME>; headers are included as
+# "rotorlab/<NAME>/<file>.h" from the repository root.
+function(rotorlab_add_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PUBLIC_LIBS" ${ARGN})
+  add_library(rotorlab_${name} STATIC ${ARG_SOURCES})
+  add_library(rotorlab::${name} ALIAS rotorlab_${name})
+  target_include_directories(rotorlab_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  foreach(dep IN LISTS ARG_DEPS)
+    target_link_libraries(rotorlab_${name} PUBLIC rotorlab::${dep})
+  endforeach()
+  target_link_libraries(rotorlab_${name} PUBLIC ${ARG_PUBLIC_LIBS})
+  rotorlab_target_defaults(rotorlab_${name})
+endfunction()
+
+# rotorlab_add_test(NAME SOURCES ... DEPS ... LABELS unit|property|golden|integration)
+function(rotorlab_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  foreach(dep IN LISTS ARG_DEPS)
+    target_link_libraries(${name} PRIVATE rotorlab::${dep})
+  endforeach()
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  rotorlab_target_defaults(${name})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES LABELS "${ARG_LABELS}"
+                       DISCOVERY_TIMEOUT 60)
+endfunction()

@@ -1,0 +1,24 @@
+#pragma once
+// Everything the environment does to the vehicle over one physics step, held constant (ZOH) over
+// [t_n, t_n+1) (spec §2.5). Disturbance models add into it; the plant and the sensors read it.
+
+#include "rotorlab/core/types.h"
+
+namespace rotorlab {
+
+struct SensorFaults {
+  bool gps_outage = false;             // no GPS fix is delivered while true (D6)
+  Vec3 accel_bias_B = Vec3::Zero();    // added to the accelerometer's specific force [m/s^2] (D6)
+};
+
+struct ExternalEffects {
+  Vec3 force_W = Vec3::Zero();          // external force on the centre of mass [N], world frame
+  Vec3 torque_B = Vec3::Zero();         // external torque [N*m], body frame
+  double added_mass_kg = 0.0;           // payload carried on top of the nominal mass (D3)
+  Vec4 rotor_effectiveness = Vec4::Ones();  // eta_i in (0, 1]: thrust and drag scale of rotor i (D4)
+  SensorFaults sensor_faults;
+
+  void Clear() { *this = ExternalEffects{}; }
+};
+
+}  // namespace rotorlab

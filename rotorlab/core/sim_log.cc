@@ -1,0 +1,53 @@
+#include "rotorlab/core/sim_log.h"
+
+namespace rotorlab {
+
+const std::array<LogColumnInfo, kLogColumnCount>& LogColumnTable() {
+  static const std::array<LogColumnInfo, kLogColumnCount> kTable = {{
+      {"t", "s", "simulation time"},
+      {"x", "m", "true position, world x"},
+      {"y", "m", "true position, world y"},
+      {"z", "m", "true position, world z (up)"},
+      {"vx", "m/s", "true velocity, world x"},
+      {"vy", "m/s", "true velocity, world y"},
+      {"vz", "m/s", "true velocity, world z"},
+      {"phi", "rad", "roll (ZYX Euler)"},
+      {"theta", "rad", "pitch (ZYX Euler)"},
+      {"psi", "rad", "yaw (ZYX Euler), wrapped to (-pi, pi]"},
+      {"p", "rad/s", "body rate about x_B"},
+      {"q", "rad/s", "body rate about y_B"},
+      {"r", "rad/s", "body rate about z_B"},
+      {"x_ref", "m", "reference position, world x"},
+      {"y_ref", "m", "reference position, world y"},
+      {"z_ref", "m", "reference position, world z"},
+      {"vx_ref", "m/s", "reference velocity, world x"},
+      {"vy_ref", "m/s", "reference velocity, world y"},
+      {"vz_ref", "m/s", "reference velocity, world z"},
+      {"psi_ref", "rad", "reference yaw"},
+      {"U1", "N", "collective thrust achieved by the mixer (after saturation)"},
+      {"U2", "N", "roll input F4 - F2 achieved (roll torque = l*U2)"},
+      {"U3", "N", "pitch input F3 - F1 achieved (pitch torque = l*U3)"},
+      {"U4", "N*m", "yaw torque achieved"},
+      {"Omega1", "rad/s", "actual speed of rotor 1 (+x_B, CCW)"},
+      {"Omega2", "rad/s", "actual speed of rotor 2 (-y_B, CW)"},
+      {"Omega3", "rad/s", "actual speed of rotor 3 (-x_B, CCW)"},
+      {"Omega4", "rad/s", "actual speed of rotor 4 (+y_B, CW)"},
+      {"d_x", "m/s^2", "true lumped disturbance, x channel"},
+      {"d_y", "m/s^2", "true lumped disturbance, y channel"},
+      {"d_z", "m/s^2", "true lumped disturbance, z channel"},
+      {"d_phi", "rad/s^2", "true lumped disturbance, roll channel"},
+      {"d_theta", "rad/s^2", "true lumped disturbance, pitch channel"},
+      {"d_psi", "rad/s^2", "true lumped disturbance, yaw channel"},
+      {"saturated", "1", "1 when the mixer clipped a rotor on the last inner tick, else 0"},
+  }};
+  return kTable;
+}
+
+void SimLog::Reserve(std::size_t capacity_rows) {
+  capacity_ = capacity_rows;
+  data_.assign(capacity_ * kLogColumnCount, 0.0);
+  rows_ = 0;
+  current_ = 0;
+}
+
+}  // namespace rotorlab

@@ -1,0 +1,43 @@
+#include "rotorlab/core/validation.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+
+namespace rotorlab {
+namespace {
+
+TEST(Validation, IntervalMessagesNameKeyValueAndRange) {
+  ValidationIssues out;
+  EXPECT_FALSE(CheckInterval(out, "mass_kg", -1.0, {0.0, 1000.0, true, false}));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(FormatIssue(out[0]), "mass_kg = -1: must be in (0, 1000]");
+}
+
+TEST(Validation, NanAndInfAreNotFinite) {
+  ValidationIssues out;
+  EXPECT_FALSE(CheckPositive(out, "a", std::nan("")));
+  EXPECT_FALSE(CheckNonNegative(out, "b", INFINITY));
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(FormatIssue(out[0]), "a = nan: must be finite");
+  EXPECT_EQ(FormatIssue(out[1]), "b = inf: must be finite");
+}
+
+TEST(Validation, OpenAndClosedBounds) {
+  ValidationIssues out;
+  EXPECT_TRUE(CheckNonNegative(out, "x", 0.0));
+  EXPECT_FALSE(CheckPositive(out, "x", 0.0));
+  EXPECT_TRUE(CheckInterval(out, "x", 1.0, {0.0, 1.0, true, false}));
+  EXPECT_FALSE(CheckInterval(out, "x", 1.0, {0.0, 1.0, true, true}));
+  EXPECT_EQ(out.size(), 2u);
+}
+
+TEST(Validation, PrefixNestsKeys) {
+  ValidationIssues inner, outer;
+  CheckPositive(inner, "radius_m", -2.0);
+  AppendWithPrefix(outer, "trajectory", inner);
+  ASSERT_EQ(outer.size(), 1u);
+  EXPECT_EQ(outer[0].key, "trajectory.radius_m");
+}
+
+}  // namespace
+}  // namespace rotorlab
