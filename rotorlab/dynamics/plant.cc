@@ -1,1 +1,141 @@
-// placeholder: implemented by the module's owner
+#include "rotorlab/dynamics/plant.h"
+
+#include <cmath>
+
+#include "rotorlab/core/rotation.h"
+
+namespace rotorlab {
+
+QuadrotorPlant::QuadrotorPlant(const QuadrotorParams& params, const PlantOptions& options)
+    : params_(params), options_(options) {}
+
+StateVector QuadrotorPlant::CalcDerivatives(const StateVector& x, const PlantInput& u) const {
+  const QuadrotorParams& P = params_;
+  const ExternalEffects& fx = u.effects;
+
+  // Rotor forces and torques (spec §2.2) from the actual rotor speeds, with effectiveness eta_i.
+  const Vec4 omega = RotorSpeed(x);
+  const Vec4 w_eff = fx.rotor_effectiveness.cwiseProduct(omega.cwiseAbs2());
+  const double U1 = P.thrust_coeff * w_eff.sum();
+  const Vec3 tau_B(P.arm_length_m * P.thrust_coeff * (w_eff[3] - w_eff[1]),
+                   P.arm_length_m * P.thrust_coeff * (w_eff[2] - w_eff[0]),
+                   P.drag_coeff * (-w_eff[0] + w_eff[1] - w_eff[2] + w_eff[3]));
+
+  // Trigonometry once, shared by the thrust direction and the Euler-rate matrix.
+  const double phi = x[state_index::kEuler], theta = x[state_index::kEuler + 1],
+               psi = x[state_index::kEuler + 2];
+  const double cf = std::cos(phi), sf = std::sin(phi);
+  const double ct = std::cos(theta), st = std::sin(theta);
+  const double cp = std::cos(psi), sp = std::sin(psi);
+  const Vec3 z_B_W(cp * st * cf + sp * sf, sp * st * cf - cp * sf, ct * cf);
+
+  StateVector xdot;
+  Position(xdot) = Velocity(x);
+  const double m_true = P.mass_kg + fx.added_mass_kg;
+  Velocity(xdot) = (U1 * z_B_W + fx.force_W) / m_true - P.gravity_mps2 * Vec3::UnitZ();
+
+  if (options_.motor_lag) {
+    RotorSpeed(xdot) = (u.rotor_speed_cmd - omega) / P.motor_time_constant_s;
+  } else {
+    RotorSpeed(xdot).setZero();
+  }
+
+  const Vec3& J = P.inertia_kgm2;
+  const double p = x[state_index::kBodyRate], q = x[state_index::kBodyRate + 1],
+               r = x[state_index::kBodyRate + 2];
+  const Vec3 torque = tau_B + fx.torque_B;
+  if (options_.model == PlantModel::kFull) {
+    // eta' = W(eta) w (spec §2.3); singular at theta = +-pi/2, guarded by CheckDivergence.
+    const double sq_cr = sf * q + cf * r;
+    Euler(xdot) = Vec3(p + sq_cr * st / ct, cf * q - sf * r, sq_cr / ct);
+    // J w' = tau - w x (J w) - w x (J_r Omega_r e3) - J_r Omega_r' e3 + tau_ext.
+    const double Jr = P.rotor_inertia_kgm2;
+    const double omega_r = omega[0] - omega[1] + omega[2] - omega[3];
+    const Vec4 od = RotorSpeed(xdot);
+    const double omega_r_dot = od[0] - od[1] + od[2] - od[3];
+    BodyRate(xdot) = Vec3((torque.x() + (J.y() - J.z()) * q * r - Jr * q * omega_r) / J.x(),
+                          (torque.y() + (J.z() - J.x()) * p * r + Jr * p * omega_r) / J.y(),
+                          (torque.z() + (J.x() - J.y()) * p * q - Jr * omega_r_dot) / J.z());
+  } else {
+    // Design model (spec §2.4): the w slot holds the Euler rates, eta' = w, J_r = 0.
+    Euler(xdot) = BodyRate(x);
+    BodyRate(xdot) = Vec3((torque.x() + (J.y() - J.z()) * q * r) / J.x(),
+                          (torque.y() + (J.z() - J.x()) * p * r) / J.y(),
+                          (torque.z() + (J.x() - J.y()) * p * q) / J.z());
+  }
+  return xdot;
+}
+
+Vec3 QuadrotorPlant::CalcSpecificForceB(const StateVector& x, const StateVector& xdot) const {
+  const Vec3 a_W = Velocity(xdot);
+  return RotationZYX(Euler(x)).transpose() * (a_W + params_.gravity_mps2 * Vec3::UnitZ());
+}
+
+StateVector QuadrotorPlant::HoverState() const {
+  StateVector x = StateVector::Zero();
+  RotorSpeed(x).setConstant(params_.hover_rotor_speed());
+  return x;
+}
+
+void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h) {
+  const double h2 = 0.5 * h;
+  const StateVector k1 = plant.CalcDerivatives(x, u);
+  const StateVector k2 = plant.CalcDerivatives(x + h2 * k1, u);
+  const StateVector k3 = plant.CalcDerivatives(x + h2 * k2, u);
+  const StateVector k4 = plant.CalcDerivatives(x + h * k3, u);
+  x += (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4);
+}
+
+void ApplyInstantRotors(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u) {
+  if (!plant.options().motor_lag) RotorSpeed(x) = u.rotor_speed_cmd;
+}
+
+DivergenceReason CheckDivergence(const StateVector& x) {
+  if (!x.allFinite()) return DivergenceReason::kNonFinite;
+  constexpr double kMaxTiltRad = 1.5;
+  constexpr double kMaxPositionM = 1e3;
+  if (std::abs(x[state_index::kEuler]) > kMaxTiltRad ||
+      std::abs(x[state_index::kEuler + 1]) > kMaxTiltRad) {
+    return DivergenceReason::kTilt;
+  }
+  if (Position(x).norm() > kMaxPositionM) return DivergenceReason::kPosition;
+  return DivergenceReason::kNone;
+}
+
+const char* DivergenceReasonName(DivergenceReason reason) {
+  switch (reason) {
+    case DivergenceReason::kNone:
+      return "none";
+    case DivergenceReason::kNonFinite:
+      return "non_finite_state";
+    case DivergenceReason::kTilt:
+      return "tilt_exceeded";
+    case DivergenceReason::kPosition:
+      return "position_exceeded";
+  }
+  return "unknown";
+}
+
+ChannelDisturbance CalcChannelDisturbance(const StateVector& x, const StateVector& xdot,
+                                          const QuadrotorParams& nominal) {
+  const Vec4 w = RotorSpeed(x).cwiseAbs2();
+  const double kt = nominal.thrust_coeff;
+  const double U1 = kt * w.sum();
+  const Vec3 tau_B(nominal.arm_length_m * kt * (w[3] - w[1]),
+                   nominal.arm_length_m * kt * (w[2] - w[0]),
+                   nominal.drag_coeff * (-w[0] + w[1] - w[2] + w[3]));
+  const Vec3 model_acc_W =
+      (U1 / nominal.mass_kg) * ThrustDirectionW(Euler(x)) - nominal.gravity_mps2 * Vec3::UnitZ();
+  const Vec3 w_B = BodyRate(x);
+  const Vec3& J = nominal.inertia_kgm2;
+  // -w x (J w), written out as in the truth model.
+  const Vec3 gyro((J.y() - J.z()) * w_B.y() * w_B.z(), (J.z() - J.x()) * w_B.x() * w_B.z(),
+                  (J.x() - J.y()) * w_B.x() * w_B.y());
+  const Vec3 model_wdot = (tau_B + gyro).cwiseQuotient(J);
+  ChannelDisturbance d;
+  d.translational = Velocity(xdot) - model_acc_W;
+  d.rotational = BodyRate(xdot) - model_wdot;
+  return d;
+}
+
+}  // namespace rotorlab

@@ -1,1 +1,3 @@
-# module sim
+rotorlab_add_module(sim
+  SOURCES scenario.cc simulator.cc
+  DEPS core dynamics trajectory disturbance control)

@@ -1,3 +1,11 @@
 rotorlab_add_module(trajectory
-  SOURCES trajectory_params.cc trajectory_factory.cc
+  SOURCES
+    trajectory_params.cc
+    trajectory_factory.cc
+    helix_trajectory.cc
+    circle_trajectory.cc
+    diamond_trajectory.cc
+    hover_trajectory.cc
+    lemniscate_trajectory.cc
+    feasibility.cc
   DEPS core dynamics)

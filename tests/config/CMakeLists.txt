@@ -1,1 +1,8 @@
-# tests for config
+# Scenario files (config) and output files (io). Tests run with the repository root as the working
+# directory, so they read scenarios/, tests/config/bad/ and docs/ directly.
+rotorlab_add_test(test_config
+  SOURCES scenario_reader_test.cc bad_scenario_test.cc scenario_docs_test.cc
+  DEPS config LABELS unit)
+rotorlab_add_test(test_io
+  SOURCES io_test.cc log_format_doc_test.cc
+  DEPS io LABELS unit)

@@ -1,0 +1,34 @@
+// rotorlab: simulate, compare and tune quadrotor flight controllers under disturbances.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "rotorlab_version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"rotorlab: simulate, compare and tune quadrotor flight controllers"};
+  app.set_version_flag("--version", std::string("rotorlab ") + ROTORLAB_VERSION + " (" +
+                                        ROTORLAB_GIT_DESCRIBE + ", " + ROTORLAB_COMPILER + ")");
+  app.require_subcommand(1);
+  int exit_code = rotorlab::cli::kExitOk;
+  rotorlab::cli::RegisterList(app, exit_code);
+  rotorlab::cli::RegisterValidate(app, exit_code);
+  rotorlab::cli::RegisterSimulate(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Usage errors are bad input: one line naming the problem, exit 2.
+    fmt::print(stderr, "rotorlab: {}\n", e.what());
+    if (e.get_exit_code() == 0) return 0;
+    return rotorlab::cli::kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "rotorlab: {}\n", e.what());
+    return rotorlab::cli::kExitFailure;
+  }
+  return exit_code;
+}

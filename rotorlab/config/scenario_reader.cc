@@ -1,0 +1,663 @@
+// YAML -> ScenarioParams (docs/scenario-format.md). Strict: unknown keys, wrong types, non-finite
+// numbers and unknown names are errors; ranges are left to ScenarioParams::Validate(). Every error
+// names the line of the offending key, which the reader remembers while converting (the YAML tree
+// keeps a mark per node, but Validate() reports keys, not nodes).
+
+#include "rotorlab/config/scenario_reader.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <concepts>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "rotorlab/config/config_error.h"
+#include "rotorlab/config/kinds.h"
+#include "rotorlab/config/params_fields.h"
+#include "rotorlab/control/controller_registry.h"
+#include "rotorlab/dynamics/quadrotor_params.h"
+
+namespace rotorlab {
+namespace {
+
+using config_internal::EnumNames;
+using config_internal::HasFields;
+using config_internal::KeyCollector;
+using config_internal::VisitFields;
+
+constexpr std::string_view kOverrideSource = "--set";
+
+std::string JoinKey(std::string_view path, std::string_view name) {
+  if (path.empty()) return std::string(name);
+  return fmt::format("{}.{}", path, name);
+}
+
+std::string IndexKey(std::string_view path, std::size_t index) {
+  return fmt::format("{}[{}]", path, index);
+}
+
+// True when `key` is `prefix` or lies under it ("a.b" and "a[0]" lie under "a").
+bool IsUnder(std::string_view key, std::string_view prefix) {
+  if (!key.starts_with(prefix)) return false;
+  if (key.size() == prefix.size()) return true;
+  const char next = key[prefix.size()];
+  return next == '.' || next == '[';
+}
+
+// The key one level up: "a.b[2]" -> "a.b" -> "a" -> "".
+std::string_view ParentKey(std::string_view key) {
+  const std::size_t pos = key.find_last_of(".[");
+  return pos == std::string_view::npos ? std::string_view{} : key.substr(0, pos);
+}
+
+std::string Describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+      return "null";
+    case YAML::NodeType::Scalar:
+      return fmt::format("'{}'", node.Scalar());
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Undefined:
+      break;
+  }
+  return "nothing";
+}
+
+template <class Names>
+std::string JoinNames(const Names& names) {
+  std::string out;
+  for (const auto& name : names) {
+    if (!out.empty()) out += ", ";
+    out += name;
+  }
+  return out;
+}
+
+// ---- scalars (YAML 1.2 core schema, stricter: quoted text is never a number) ----
+
+bool IsQuoted(const YAML::Node& node) {
+  return node.Tag() == "!";
+}
+
+enum class NumberText { kNumber, kNonFinite, kNotANumber };
+
+// [-+]? ( digits [. digits?] | . digits ) ([eE] [-+]? digits)?  or an infinity / NaN spelling.
+NumberText ClassifyNumber(std::string_view s) {
+  std::string_view body = s;
+  if (!body.empty() && (body[0] == '+' || body[0] == '-')) body.remove_prefix(1);
+  std::string lower(body);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (lower == ".inf" || lower == "inf" || lower == "infinity" || lower == ".nan" ||
+      lower == "nan") {
+    return NumberText::kNonFinite;
+  }
+  std::size_t i = 0;
+  auto digits = [&]() {
+    const std::size_t start = i;
+    while (i < body.size() && body[i] >= '0' && body[i] <= '9') ++i;
+    return i - start;
+  };
+  const std::size_t int_digits = digits();
+  std::size_t frac_digits = 0;
+  if (i < body.size() && body[i] == '.') {
+    ++i;
+    frac_digits = digits();
+  }
+  if (int_digits == 0 && frac_digits == 0) return NumberText::kNotANumber;
+  if (i < body.size() && (body[i] == 'e' || body[i] == 'E')) {
+    ++i;
+    if (i < body.size() && (body[i] == '+' || body[i] == '-')) ++i;
+    if (digits() == 0) return NumberText::kNotANumber;
+  }
+  return i == body.size() ? NumberText::kNumber : NumberText::kNotANumber;
+}
+
+// ---- the converter ----
+
+struct Location {
+  std::string file;
+  int line = 0;
+};
+
+using Entries = std::vector<std::pair<std::string, YAML::Node>>;
+
+class Reader {
+ public:
+  Reader(std::string source, std::vector<std::string> overridden)
+      : source_(std::move(source)), overridden_(std::move(overridden)) {}
+
+  // Where `key` was written: the line of the key itself, else of the nearest enclosing key that
+  // was recorded; "--set" when it came from an override.
+  Location Where(std::string_view key) const {
+    for (std::string_view k = key; !k.empty(); k = ParentKey(k)) {
+      const auto it = where_.find(k);
+      if (it != where_.end()) return it->second;
+    }
+    return {IsOverridden(key) ? std::string(kOverrideSource) : source_, 0};
+  }
+
+  [[noreturn]] void Fail(std::string_view key, std::string reason) const {
+    Location loc = Where(key);
+    throw ConfigError(std::move(loc.file), loc.line, std::string(key), std::move(reason));
+  }
+
+  void Record(const std::string& key, const YAML::Mark& mark) {
+    if (IsOverridden(key) || mark.is_null()) {
+      where_[key] = {std::string(kOverrideSource), 0};
+    } else {
+      where_[key] = {source_, mark.line + 1};
+    }
+  }
+
+  // The entries of a mapping in file order, with each key's line recorded. Keys must be plain
+  // scalars and unique (yaml-cpp keeps duplicates; silently taking one would hide a typo).
+  Entries MapEntries(const YAML::Node& map, const std::string& path) {
+    Entries out;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      if (!it->first.IsScalar()) {
+        Fail(path, fmt::format("keys must be plain names, got {}", Describe(it->first)));
+      }
+      const std::string& name = it->first.Scalar();
+      const std::string key = JoinKey(path, name);
+      for (const auto& [seen, value] : out) {
+        if (seen == name) {
+          const int first_line = Where(key).line;
+          Record(key, it->first.Mark());
+          Fail(key, first_line > 0
+                        ? fmt::format("duplicate key (first given on line {})", first_line)
+                        : std::string("duplicate key"));
+        }
+      }
+      Record(key, it->first.Mark());
+      out.emplace_back(name, it->second);
+    }
+    return out;
+  }
+
+  Entries RequireMap(const YAML::Node& node, const std::string& key, std::string_view what) {
+    if (!node.IsMap()) Fail(key, fmt::format("expected {}, got {}", what, Describe(node)));
+    return MapEntries(node, key);
+  }
+
+  // Reads every entry of `entries` into the field of `params` with that key. `reserved` keys
+  // (the section's type/preset/name selector) were handled by the caller.
+  template <class P>
+  void ReadFields(const Entries& entries, const std::string& path, P& params,
+                  std::string_view reserved, std::string_view what) {
+    for (const auto& [name, value] : entries) {
+      if (name == reserved) continue;
+      bool found = false;
+      auto reader = [&](std::string_view field_name, auto& field) {
+        if (found || field_name != name) return;
+        found = true;
+        Read(value, JoinKey(path, field_name), field);
+      };
+      VisitFields(reader, params);
+      if (!found) {
+        KeyCollector keys;
+        if (!reserved.empty()) keys.keys.push_back(reserved);
+        VisitFields(keys, params);
+        Fail(JoinKey(path, name),
+             fmt::format("unknown key; valid keys {}: {}", what, JoinNames(keys.keys)));
+      }
+    }
+  }
+
+  // ---- one overload per field type ----
+
+  void Read(const YAML::Node& node, const std::string& key, double& out) {
+    out = ReadNumber(node, key);
+  }
+
+  void Read(const YAML::Node& node, const std::string& key, std::optional<double>& out) {
+    if (node.IsNull()) {
+      out.reset();
+    } else {
+      out = ReadNumber(node, key);
+    }
+  }
+
+  template <std::integral T>
+  requires(!std::same_as<T, bool>) void Read(const YAML::Node& node, const std::string& key,
+                                             T& out) {
+    const std::string text = ScalarText(node, key, "an integer");
+    std::string_view digits = text;
+    if (!digits.empty() && digits[0] == '+') digits.remove_prefix(1);
+    const bool negative = !digits.empty() && digits[0] == '-';
+    if (negative && std::is_unsigned_v<T>) {
+      Fail(key, fmt::format("must be a non-negative integer, got {}", text));
+    }
+    T value{};
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (ec == std::errc::result_out_of_range) {
+      Fail(key, fmt::format("integer {} out of range [{}, {}]", text, std::numeric_limits<T>::min(),
+                            std::numeric_limits<T>::max()));
+    }
+    if (ec != std::errc{} || end != digits.data() + digits.size() || IsQuoted(node)) {
+      Fail(key, fmt::format("expected an integer, got {}", Describe(node)));
+    }
+    out = value;
+  }
+
+  void Read(const YAML::Node& node, const std::string& key, bool& out) {
+    const std::string text = ScalarText(node, key, "true or false");
+    if (!IsQuoted(node) && (text == "true" || text == "True" || text == "TRUE")) {
+      out = true;
+    } else if (!IsQuoted(node) && (text == "false" || text == "False" || text == "FALSE")) {
+      out = false;
+    } else {
+      Fail(key, fmt::format("expected true or false, got {}", Describe(node)));
+    }
+  }
+
+  void Read(const YAML::Node& node, const std::string& key, std::string& out) {
+    out = ScalarText(node, key, "a string");
+  }
+
+  template <int N>
+  void Read(const YAML::Node& node, const std::string& key, Eigen::Matrix<double, N, 1>& out) {
+    if (!node.IsSequence() || node.size() != static_cast<std::size_t>(N)) {
+      const std::string got =
+          node.IsSequence() ? fmt::format("a list of {}", node.size()) : Describe(node);
+      Fail(key, fmt::format("expected a list of {} numbers, got {}", N, got));
+    }
+    for (int i = 0; i < N; ++i) {
+      out[i] =
+          ReadNumber(node[static_cast<std::size_t>(i)], IndexKey(key, static_cast<std::size_t>(i)));
+    }
+  }
+
+  template <class E>
+  requires std::is_enum_v<E>
+  void Read(const YAML::Node& node, const std::string& key, E& out) {
+    const std::string text = ScalarText(node, key, "a name");
+    for (const auto& [name, value] : EnumNames<E>::kValues) {
+      if (name == text) {
+        out = value;
+        return;
+      }
+    }
+    std::vector<std::string_view> names;
+    for (const auto& entry : EnumNames<E>::kValues) names.push_back(entry.first);
+    Fail(key, fmt::format("unknown value '{}'; valid values: {}", text, JoinNames(names)));
+  }
+
+  // A nested section without a selector (plant, rates, initial, the whole file).
+  template <HasFields P>
+  void Read(const YAML::Node& node, const std::string& key, P& out) {
+    if (key.empty()) {
+      ReadFields(MapEntries(node, key), key, out, {}, "at the top level");
+    } else {
+      ReadFields(RequireMap(node, key, "a mapping"), key, out, {}, "in " + key);
+    }
+  }
+
+  // `airframe: paper` or `airframe: {preset: paper, mass_kg: 3, ...}`.
+  void Read(const YAML::Node& node, const std::string& key, QuadrotorParams& out) {
+    if (node.IsScalar()) {
+      out = MakeAirframe(node.Scalar(), key);
+      return;
+    }
+    const Entries entries = RequireMap(node, key, "a preset name or a mapping");
+    out = PaperAirframe();
+    for (const auto& [name, value] : entries) {
+      if (name == "preset") {
+        const std::string preset_key = JoinKey(key, name);
+        out = MakeAirframe(ScalarText(value, preset_key, "a preset name"), preset_key);
+      }
+    }
+    ReadFields(entries, key, out, "preset", "in " + key);
+  }
+
+  void Read(const YAML::Node& node, const std::string& key, TrajectoryParams& out) {
+    const Entries entries = RequireMap(node, key, "a mapping with a 'type'");
+    const std::string type = SelectorText(entries, key, "type");
+    const auto* kind = config_internal::FindTrajectoryKind(type);
+    if (kind == nullptr) {
+      Fail(JoinKey(key, "type"), fmt::format("unknown trajectory type '{}'; valid types: {}", type,
+                                             config_internal::TrajectoryTypeList()));
+    }
+    out = kind->make();
+    const std::string what = fmt::format("for a {} trajectory", kind->name);
+    std::visit([&](auto& params) { ReadFields(entries, key, params, "type", what); }, out);
+  }
+
+  void Read(const YAML::Node& node, const std::string& key, std::vector<DisturbanceParams>& out) {
+    out.clear();
+    if (node.IsNull()) return;  // `disturbances:` with nothing after it
+    if (!node.IsSequence()) {
+      Fail(key, fmt::format("expected a list of disturbances, got {}", Describe(node)));
+    }
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node item = node[i];
+      const std::string item_key = IndexKey(key, i);
+      Record(item_key, item.Mark());
+      const Entries entries = RequireMap(item, item_key, "a mapping with a 'type'");
+      const std::string type = SelectorText(entries, item_key, "type");
+      const auto* kind = config_internal::FindDisturbanceKind(type);
+      if (kind == nullptr) {
+        Fail(JoinKey(item_key, "type"),
+             fmt::format("unknown disturbance type '{}'; valid types: {}", type,
+                         config_internal::DisturbanceTypeList()));
+      }
+      DisturbanceParams params = kind->make();
+      const std::string what = fmt::format("for a {} disturbance", kind->name);
+      std::visit([&](auto& p) { ReadFields(entries, item_key, p, "type", what); }, params);
+      out.push_back(std::move(params));
+    }
+  }
+
+  // `controller: pd` or `controller: {name: pd, <gains>}`; the defaults come from the registry.
+  void Read(const YAML::Node& node, const std::string& key, ControllerParams& out) {
+    Entries entries;
+    std::string name;
+    if (node.IsScalar()) {
+      name = node.Scalar();
+    } else {
+      entries = RequireMap(node, key, "a controller name or a mapping with a 'name'");
+      name = SelectorText(entries, key, "name");
+    }
+    const ControllerEntry* entry = FindController(name);
+    if (entry == nullptr) {
+      std::vector<std::string_view> names;
+      for (const auto& e : ControllerRegistry()) names.push_back(e.name);
+      Fail(node.IsScalar() ? key : JoinKey(key, "name"),
+           fmt::format("unknown controller '{}'; valid names: {}", name, JoinNames(names)));
+    }
+    out = entry->defaults;
+    const std::string what = fmt::format("for controller {}", entry->name);
+    std::visit([&](auto& params) { ReadFields(entries, key, params, "name", what); }, out);
+  }
+
+ private:
+  bool IsOverridden(std::string_view key) const {
+    return std::any_of(overridden_.begin(), overridden_.end(),
+                       [&](const std::string& o) { return IsUnder(key, o); });
+  }
+
+  std::string ScalarText(const YAML::Node& node, const std::string& key, std::string_view what) {
+    if (!node.IsScalar()) Fail(key, fmt::format("expected {}, got {}", what, Describe(node)));
+    return node.Scalar();
+  }
+
+  double ReadNumber(const YAML::Node& node, const std::string& key) {
+    const std::string text = ScalarText(node, key, "a number");
+    const NumberText kind = IsQuoted(node) ? NumberText::kNotANumber : ClassifyNumber(text);
+    if (kind == NumberText::kNonFinite) Fail(key, fmt::format("{} must be finite", text));
+    if (kind == NumberText::kNotANumber) {
+      Fail(key, fmt::format("expected a number, got {}", Describe(node)));
+    }
+    std::string_view digits = text;
+    if (digits[0] == '+') digits.remove_prefix(1);
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (ec == std::errc::result_out_of_range) {
+      // from_chars also reports underflow as out of range; only overflow is an error.
+      if (std::abs(std::strtod(text.c_str(), nullptr)) > 1.0) {
+        Fail(key, fmt::format("{} must be finite (it overflows a double)", text));
+      }
+      value = std::strtod(text.c_str(), nullptr);
+    } else if (ec != std::errc{} || end != digits.data() + digits.size()) {
+      Fail(key, fmt::format("expected a number, got {}", Describe(node)));
+    }
+    return value;
+  }
+
+  // The required selector key of a section ("type", "name").
+  std::string SelectorText(const Entries& entries, const std::string& key,
+                           std::string_view selector) {
+    for (const auto& [name, value] : entries) {
+      if (name == selector) return ScalarText(value, JoinKey(key, name), "a name");
+    }
+    Fail(key, fmt::format("missing required key '{}'", selector));
+  }
+
+  QuadrotorParams MakeAirframe(const std::string& name, const std::string& key) {
+    std::vector<std::string_view> names;
+    for (const auto& preset : AirframePresets()) {
+      if (preset.name == name) return preset.make();
+      names.push_back(preset.name);
+    }
+    Fail(key,
+         fmt::format("unknown airframe preset '{}'; valid presets: {}", name, JoinNames(names)));
+  }
+
+  std::string source_;
+  std::vector<std::string> overridden_;
+  std::map<std::string, Location, std::less<>> where_;
+};
+
+// ---- overrides ----
+
+struct OverridePath {
+  std::vector<std::variant<std::string, std::size_t>> parts;
+  std::string canonical;  // "disturbances[0].start_s"
+};
+
+[[noreturn]] void FailOverride(std::string_view key, std::string reason) {
+  throw ConfigError(std::string(kOverrideSource), 0, std::string(key), std::move(reason));
+}
+
+// "a.b.0.c" or "a.b[0].c".
+OverridePath ParseOverrideKey(std::string_view key) {
+  OverridePath path;
+  std::string normalized(key);
+  for (char& c : normalized) {
+    if (c == '[') c = '.';
+  }
+  std::string_view rest = normalized;
+  while (true) {
+    const std::size_t dot = rest.find('.');
+    std::string_view part = rest.substr(0, dot);
+    if (!part.empty() && part.back() == ']') part.remove_suffix(1);
+    if (part.empty() || part.find(']') != std::string_view::npos) {
+      FailOverride(key, "malformed key (expected dotted.key=value, e.g. airframe.mass_kg=3)");
+    }
+    if (std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+      std::size_t index = 0;
+      const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), index);
+      if (ec != std::errc{} || end != part.data() + part.size()) FailOverride(key, "bad index");
+      path.parts.emplace_back(index);
+      path.canonical = IndexKey(path.canonical, index);
+    } else {
+      path.parts.emplace_back(std::string(part));
+      path.canonical = JoinKey(path.canonical, part);
+    }
+    if (dot == std::string_view::npos) break;
+    rest = rest.substr(dot + 1);
+  }
+  return path;
+}
+
+// The sections that accept a scalar shorthand, and the key the scalar stands for.
+std::string_view ShorthandKey(std::string_view key) {
+  if (key == "airframe") return "preset";
+  if (key == "controller") return "name";
+  return {};
+}
+
+bool HasKey(const YAML::Node& map, const std::string& name) {
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == name) return true;
+  }
+  return false;
+}
+
+// Applies one "key=value" to the tree; returns the canonical key it set.
+std::string ApplyOverride(YAML::Node& root, std::string_view spec) {
+  const std::size_t eq = spec.find('=');
+  if (eq == std::string_view::npos) {
+    FailOverride(spec, "expected dotted.key=value (e.g. airframe.mass_kg=3)");
+  }
+  const std::string_view key_text = spec.substr(0, eq);
+  const std::string value_text(spec.substr(eq + 1));
+  const OverridePath path = ParseOverrideKey(key_text);
+  YAML::Node value;
+  try {
+    value = YAML::Load(value_text);
+  } catch (const YAML::Exception& e) {
+    FailOverride(path.canonical, fmt::format("YAML syntax error in the value: {}", e.msg));
+  }
+
+  // yaml-cpp nodes are references: `cur.reset(child)` moves the cursor, `cur = x` would overwrite
+  // the node it points at.
+  YAML::Node cur;
+  cur.reset(root);
+  std::string here;  // canonical key of `cur`
+  for (std::size_t i = 0; i < path.parts.size(); ++i) {
+    const bool last = i + 1 == path.parts.size();
+    if (const auto* index = std::get_if<std::size_t>(&path.parts[i])) {
+      if (!cur.IsSequence()) {
+        FailOverride(path.canonical, fmt::format("'{}' is not a list", here));
+      }
+      if (*index >= cur.size()) {
+        FailOverride(path.canonical, fmt::format("index {} out of range: '{}' has {} entries",
+                                                 *index, here, cur.size()));
+      }
+      here = IndexKey(here, *index);
+      if (last) {
+        cur[*index] = value;
+      } else {
+        YAML::Node next;
+        next.reset(cur[*index]);
+        cur.reset(next);
+      }
+      continue;
+    }
+    const std::string& name = std::get<std::string>(path.parts[i]);
+    if (cur.IsNull()) {
+      cur = YAML::Node(YAML::NodeType::Map);  // `plant:` with nothing after it
+    } else if (cur.IsScalar() && !ShorthandKey(here).empty()) {
+      YAML::Node expanded(YAML::NodeType::Map);
+      expanded[std::string(ShorthandKey(here))] = cur;  // keeps the scalar's line
+      cur = expanded;
+    }
+    if (!cur.IsMap()) {
+      FailOverride(path.canonical, fmt::format("'{}' is {}, not a mapping", here,
+                                               cur.IsSequence() ? "a list" : "a value"));
+    }
+    here = JoinKey(here, name);
+    if (last) {
+      cur[name] = value;
+    } else {
+      if (!HasKey(cur, name)) {
+        if (std::holds_alternative<std::size_t>(path.parts[i + 1])) {
+          FailOverride(path.canonical,
+                       fmt::format("'{}' is not in the file, so it has no entries to index; set "
+                                   "the whole list instead ({}=[...])",
+                                   here, here));
+        }
+        cur[name] = YAML::Node(YAML::NodeType::Map);
+      }
+      YAML::Node next;
+      next.reset(cur[name]);
+      cur.reset(next);
+    }
+  }
+  return path.canonical;
+}
+
+// "-1 must be in (0, 1000]"; "[0.01, 0.01, 0.5]: principal moments must satisfy ...".
+std::string IssueReason(const ValidationIssue& issue) {
+  if (issue.value.empty()) return issue.reason;
+  const bool list = issue.value.find(',') != std::string::npos;
+  const std::string value = list ? fmt::format("[{}]", issue.value) : issue.value;
+  if (issue.reason.starts_with("must")) return fmt::format("{} {}", value, issue.reason);
+  return fmt::format("{}: {}", value, issue.reason);
+}
+
+ScenarioParams Convert(const YAML::Node& root, const std::string& source,
+                       const std::vector<std::string>& overridden) {
+  Reader reader(source, overridden);
+  ScenarioParams scenario;
+  reader.Read(root, "", scenario);
+
+  const ValidationIssues issues = scenario.Validate();
+  if (issues.empty()) return scenario;
+  std::vector<std::string> messages;
+  for (const auto& issue : issues) {
+    const Location loc = reader.Where(issue.key);
+    messages.push_back(ConfigError::Format(loc.file, loc.line, issue.key, IssueReason(issue)));
+  }
+  const ValidationIssue& first = issues.front();
+  const Location loc = reader.Where(first.key);
+  throw ConfigError(loc.file, loc.line, first.key, IssueReason(first), std::move(messages));
+}
+
+}  // namespace
+
+ScenarioParams ParseScenario(std::string_view yaml_text, std::string_view source_name,
+                             const std::vector<std::string>& overrides) {
+  const std::string source(source_name);
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(std::string(yaml_text));
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(source, e.mark.is_null() ? 0 : e.mark.line + 1, "",
+                      "YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source, 0, "", "YAML error: " + e.msg);
+  }
+  if (documents.empty() || (documents.size() == 1 && documents[0].IsNull())) {
+    throw ConfigError(source, 0, "", "empty scenario file");
+  }
+  if (documents.size() > 1) {
+    throw ConfigError(source, documents[1].Mark().is_null() ? 0 : documents[1].Mark().line + 1, "",
+                      "more than one YAML document (one scenario per file)");
+  }
+  YAML::Node root = documents[0];
+  if (!root.IsMap()) {
+    throw ConfigError(
+        source, root.Mark().line + 1, "",
+        fmt::format("the top level must be a mapping of keys, got {}", Describe(root)));
+  }
+  std::vector<std::string> overridden;
+  for (const auto& spec : overrides) overridden.push_back(ApplyOverride(root, spec));
+  try {
+    return Convert(root, source, overridden);
+  } catch (const YAML::Exception& e) {
+    // Not expected (the reader checks node types before it reads), but never let a yaml-cpp
+    // exception escape as something other than a ConfigError.
+    throw ConfigError(source, e.mark.is_null() ? 0 : e.mark.line + 1, "", "YAML error: " + e.msg);
+  }
+}
+
+ScenarioParams LoadScenarioFile(const std::filesystem::path& path,
+                                const std::vector<std::string>& overrides) {
+  const std::string source = path.string();
+  std::FILE* file = std::fopen(source.c_str(), "rb");
+  if (file == nullptr) {
+    throw ConfigError(source, 0, "", fmt::format("cannot read: {}", std::strerror(errno)));
+  }
+  std::string text;
+  char buffer[65536];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, n);
+  const bool failed = std::ferror(file) != 0;
+  const int error = errno;
+  std::fclose(file);
+  if (failed)
+    throw ConfigError(source, 0, "", fmt::format("cannot read: {}", std::strerror(error)));
+  return ParseScenario(text, source, overrides);
+}
+
+}  // namespace rotorlab

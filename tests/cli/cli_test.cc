@@ -1,0 +1,185 @@
+// Runs build/bin/rotorlab as a user would and checks exit codes, stderr and the files it writes.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("rotorlab-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Result Run(const std::string& args) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = std::string(ROTORLAB_CLI) + " " + args + " >" + out.string() + " 2>" +
+                            err.string() + " </dev/null";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = ReadFile(out);
+    r.err = ReadFile(err);
+    return r;
+  }
+
+  fs::path Write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+
+  static int Lines(const std::string& s) {
+    int n = 0;
+    for (char c : s) n += (c == '\n');
+    return n;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, Version) {
+  const Result r = Run("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("rotorlab 0."), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, ListEverySection) {
+  const Result r = Run("list");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* s : {"airframes:", "trajectories:", "disturbances:", "controllers:", "paper",
+                        "realistic", "helix", "diamond", "lemniscate", "paper_random", "wind",
+                        "rotor_loss", "pd"}) {
+    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+  }
+  const Result c = Run("list controllers");
+  EXPECT_EQ(c.exit_code, 0);
+  EXPECT_EQ(c.out.find("trajectories:"), std::string::npos);
+  EXPECT_EQ(Run("list bogus").exit_code, 2);
+}
+
+TEST_F(Cli, ValidateEveryShippedScenario) {
+  for (const char* s : {"s0-nominal", "s1-paper", "s1-strong", "s2-wind", "s3-payload",
+                        "s4-rotor-loss", "s5-circle", "s6-diamond", "s7-step"}) {
+    const Result r = Run(std::string("validate scenarios/") + s + ".yaml");
+    EXPECT_EQ(r.exit_code, 0) << s << ": " << r.err;
+  }
+}
+
+TEST_F(Cli, SimulateWritesLogAndSummary) {
+  const fs::path out = dir_ / "run";
+  const Result r = Run("simulate scenarios/s1-paper.yaml --seed 4 --set horizon_s=3 --out " +
+                       out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = ReadFile(out / "log.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(header.rfind("t,x,y,z,vx,vy,vz,phi,theta,psi,p,q,r,x_ref,y_ref,z_ref,", 0), 0u);
+  for (const char* c : {"psi_ref", "U1", "U4", "Omega1", "Omega4", "d_x", "d_psi"}) {
+    EXPECT_NE(header.find(c), std::string::npos) << c;
+  }
+  EXPECT_EQ(Lines(csv), 1 + 3001);  // header + 1 kHz over [0, 3] s
+  const auto summary = nlohmann::json::parse(ReadFile(out / "summary.json"));
+  EXPECT_EQ(summary["exit_status"], "completed");
+  EXPECT_EQ(summary["seed"], 4);
+  EXPECT_GT(summary["real_time_factor"].get<double>(), 0.0);
+  EXPECT_GT(summary["wall_time_s"].get<double>(), 0.0);
+  EXPECT_TRUE(fs::exists(out / "scenario.yaml"));
+  // The resolved scenario reproduces the run byte for byte.
+  const fs::path again = dir_ / "again";
+  ASSERT_EQ(Run("simulate " + (out / "scenario.yaml").string() + " --out " + again.string())
+                .exit_code, 0);
+  EXPECT_EQ(ReadFile(again / "log.csv"), csv);
+}
+
+TEST_F(Cli, SameSeedByteIdenticalLogDifferentSeedDifferent) {
+  const std::string base = "simulate scenarios/s1-paper.yaml --set horizon_s=30 ";
+  ASSERT_EQ(Run(base + "--seed 1 --out " + (dir_ / "a").string()).exit_code, 0);
+  ASSERT_EQ(Run(base + "--seed 1 --out " + (dir_ / "b").string()).exit_code, 0);
+  ASSERT_EQ(Run(base + "--seed 2 --out " + (dir_ / "c").string()).exit_code, 0);
+  const std::string a = ReadFile(dir_ / "a/log.csv"), b = ReadFile(dir_ / "b/log.csv"),
+                    c = ReadFile(dir_ / "c/log.csv");
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST_F(Cli, BadInputIsOneLineExitTwoAndNoOutput) {
+  struct Case {
+    std::string args;
+    std::string fragment;
+  };
+  const fs::path unknown = Write("unknown.yaml", "name: x\nbogus_key_xyz: 1\n");
+  const fs::path negative = Write("negative.yaml", "name: x\nairframe: {preset: paper, mass_kg: -2}\n");
+  const fs::path empty = Write("empty.yaml", "");
+  const std::vector<Case> cases = {
+      {"simulate " + unknown.string(), "bogus_key_xyz"},
+      {"simulate " + negative.string(), "mass_kg"},
+      {"simulate " + empty.string(), "empty"},
+      {"simulate " + (dir_ / "missing.yaml").string(), "missing.yaml"},
+      {"simulate scenarios/s1-paper.yaml --controller no_such_controller", "no_such_controller"},
+      {"simulate scenarios/s1-paper.yaml --set airframe.mass_kg=.nan", "mass_kg"},
+      {"simulate scenarios/s1-paper.yaml --set trajectory.no_such_key=1", "no_such_key"},
+      {"simulate scenarios/s1-paper.yaml --seed -3", "seed"},
+  };
+  for (const auto& c : cases) {
+    const fs::path out = dir_ / "out";
+    const Result r = Run(c.args + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(Lines(r.err), 1) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.fragment), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.args;
+  }
+  const Result v = Run("validate " + unknown.string());
+  EXPECT_EQ(v.exit_code, 2);
+  EXPECT_NE(v.err.find(unknown.string() + ":2"), std::string::npos) << v.err;
+}
+
+TEST_F(Cli, BadInputNeverDestroysEarlierResults) {
+  const fs::path out = dir_ / "keep";
+  ASSERT_EQ(Run("simulate scenarios/s7-step.yaml --set horizon_s=1 --out " + out.string()).exit_code,
+            0);
+  const std::string before = ReadFile(out / "log.csv");
+  const fs::path bad = Write("bad.yaml", "name: x\nhorizon_s: -1\n");
+  EXPECT_EQ(Run("simulate " + bad.string() + " --out " + out.string()).exit_code, 2);
+  EXPECT_EQ(ReadFile(out / "log.csv"), before);
+}
+
+TEST_F(Cli, DivergedRunIsAResult) {
+  const fs::path out = dir_ / "div";
+  // An absurd attitude gain makes the discrete inner loop unstable: the run must end cleanly.
+  const Result r = Run("simulate scenarios/s7-step.yaml --set controller.attitude_kp=[900000,900000,36]"
+                       " --set controller.attitude_kd=[9000,9000,12] --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(ReadFile(out / "summary.json"));
+  EXPECT_EQ(summary["exit_status"], "diverged");
+  EXPECT_NE(summary["divergence_reason"], "none");
+  EXPECT_LT(summary["end_time_s"].get<double>(), 30.0);
+}
+
+}  // namespace

@@ -1,0 +1,3 @@
+name: bad
+horizon_s: 10
+horizon_s: 20

@@ -1,0 +1,3 @@
+name: bad
+airframe:
+  inertia_kgm2: [0.01, 0.01, 0.5]

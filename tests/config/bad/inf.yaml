@@ -1,0 +1,3 @@
+name: bad
+airframe:
+  mass_kg: .inf

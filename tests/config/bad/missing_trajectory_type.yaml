@@ -1,0 +1,3 @@
+name: bad
+trajectory:
+  radius_m: 2

@@ -1,0 +1,4 @@
+name: bad
+trajectory:
+  type: helix
+  radius_m: .nan

@@ -1,0 +1,5 @@
+name: bad
+seed: 2
+airframe:
+  preset: paper
+  mass_kg: -1

@@ -1,0 +1,5 @@
+name: bad
+disturbances:
+  - type: payload
+    start_s: 40
+    release_s: 10

@@ -1,0 +1,3 @@
+name: bad
+horizon_s: 10
+  seed: 3

@@ -1,0 +1,2 @@
+name: bad
+trajectory: {type: helix, radius_m: 2

@@ -1,0 +1,4 @@
+name: bad
+airframe:
+  preset: paper
+  mass: 3.0

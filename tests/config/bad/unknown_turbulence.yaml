@@ -1,0 +1,4 @@
+name: bad
+disturbances:
+  - type: wind
+    turbulence: strong

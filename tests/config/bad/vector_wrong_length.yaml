@@ -1,0 +1,3 @@
+name: bad
+trajectory: {type: helix,
+  center_m: [0, 0]}

@@ -1,0 +1,527 @@
+// Scenario files -> ScenarioParams: the shipped scenarios, defaults, overrides (--set) and the
+// DumpScenarioYaml round trip (docs/scenario-format.md).
+
+#include "rotorlab/config/scenario_reader.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <set>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "rotorlab/config/kinds.h"
+#include "rotorlab/config/registry.h"
+#include "rotorlab/control/controller_registry.h"
+
+namespace rotorlab {
+namespace {
+
+// Tests run with the repository root as the working directory.
+const std::filesystem::path kScenarioDir = "scenarios";
+
+std::vector<std::filesystem::path> ShippedScenarios() {
+  std::vector<std::filesystem::path> out;
+  for (const auto& entry : std::filesystem::directory_iterator(kScenarioDir)) {
+    if (entry.path().extension() == ".yaml") out.push_back(entry.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// What() of the ConfigError `f` throws, or "" when it does not throw.
+template <class F>
+std::string ErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// ---------------------------------------------------------------- shipped scenarios
+
+TEST(ShippedScenarios, EveryFileParsesAndValidates) {
+  const auto files = ShippedScenarios();
+  ASSERT_GE(files.size(), 9u);
+  std::set<std::string> names;
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.string());
+    const ScenarioParams s = LoadScenarioFile(file);
+    EXPECT_TRUE(s.Validate().empty());
+    EXPECT_EQ(s.name, file.stem().string()) << "name should match the file name";
+    EXPECT_FALSE(s.description.empty());
+    EXPECT_EQ(ControllerName(s.controller), "pd");
+    EXPECT_TRUE(names.insert(s.name).second) << "duplicate scenario name " << s.name;
+    EXPECT_EQ(s.horizon_s, s.name == "s7-step" ? 30.0 : 100.0);
+  }
+}
+
+TEST(ShippedScenarios, MatchSpecTable15_1) {
+  const auto load = [](const char* name) {
+    return LoadScenarioFile(kScenarioDir / (std::string(name) + ".yaml"));
+  };
+  {
+    const ScenarioParams s = load("s0-nominal");
+    ASSERT_TRUE(std::holds_alternative<HelixParams>(s.trajectory));
+    EXPECT_TRUE(s.disturbances.empty());
+  }
+  {
+    const ScenarioParams s = load("s1-paper");
+    ASSERT_TRUE(std::holds_alternative<HelixParams>(s.trajectory));
+    const auto& h = std::get<HelixParams>(s.trajectory);
+    EXPECT_EQ(h.radius_m, 2.0);
+    EXPECT_EQ(h.angular_rate_radps, 2.0 * kPi / 25.0);
+    EXPECT_EQ(h.z0_m, 1.0);
+    EXPECT_EQ(h.climb_rate_mps, 0.1);
+    ASSERT_EQ(s.disturbances.size(), 1u);
+    const auto& d = std::get<PaperRandomParams>(s.disturbances[0]);
+    EXPECT_EQ(d.start_s, 25.0);
+    EXPECT_EQ(d.mean_mps2, Vec3(0.5, -0.4, -0.6));
+    EXPECT_EQ(d.sigma_mps2, 0.4);
+    EXPECT_EQ(d.hold_s, 0.1);
+    EXPECT_EQ(d.filter_tau_s, 0.3);
+    EXPECT_EQ(d.yaw_mean_radps2, 0.0);
+  }
+  {
+    const ScenarioParams s = load("s1-strong");
+    ASSERT_EQ(s.disturbances.size(), 1u);
+    const auto& d = std::get<PaperRandomParams>(s.disturbances[0]);
+    EXPECT_EQ(d.mean_mps2, Vec3(1.5, -1.5, -2.0));
+    EXPECT_EQ(d.sigma_mps2, 1.0);
+    EXPECT_EQ(d.start_s, 25.0);
+  }
+  {
+    const ScenarioParams s = load("s2-wind");
+    ASSERT_EQ(s.disturbances.size(), 1u);
+    const auto& w = std::get<WindParams>(s.disturbances[0]);
+    EXPECT_EQ(w.start_s, 25.0);
+    EXPECT_EQ(w.mean_wind_mps, Vec3(3, 0, 0));
+    EXPECT_EQ(w.drag_coeff_Nspm, Vec3(0.25, 0.25, 0.35));
+    EXPECT_EQ(w.gust_amplitude_mps, 4.0);
+    EXPECT_EQ(w.gust_direction, Vec3(0, 1, 0));
+    EXPECT_EQ(w.gust_start_s, 40.0);
+    EXPECT_EQ(w.gust_duration_s, 3.0);
+    EXPECT_EQ(w.turbulence, TurbulenceModel::kNone);
+  }
+  {
+    const ScenarioParams s = load("s3-payload");
+    ASSERT_EQ(s.disturbances.size(), 1u);
+    const auto& p = std::get<PayloadParams>(s.disturbances[0]);
+    EXPECT_EQ(p.added_mass_kg, 0.2);
+    EXPECT_EQ(p.start_s, 40.0);
+    EXPECT_FALSE(p.release_s.has_value());
+  }
+  {
+    const ScenarioParams s = load("s4-rotor-loss");
+    ASSERT_EQ(s.disturbances.size(), 1u);
+    const auto& r = std::get<RotorLossParams>(s.disturbances[0]);
+    EXPECT_EQ(r.rotor, 1);
+    EXPECT_EQ(r.effectiveness, 0.8);
+    EXPECT_EQ(r.start_s, 50.0);
+  }
+  {
+    const ScenarioParams s = load("s5-circle");
+    ASSERT_TRUE(std::holds_alternative<CircleParams>(s.trajectory));
+    ASSERT_EQ(s.disturbances.size(), 1u);
+    EXPECT_TRUE(std::holds_alternative<PaperRandomParams>(s.disturbances[0]));
+  }
+  {
+    const ScenarioParams s = load("s6-diamond");
+    ASSERT_TRUE(std::holds_alternative<DiamondParams>(s.trajectory));
+    EXPECT_EQ(std::get<DiamondParams>(s.trajectory).edge_time_s, 5.0);
+    ASSERT_EQ(s.disturbances.size(), 1u);
+    EXPECT_TRUE(std::holds_alternative<PaperRandomParams>(s.disturbances[0]));
+  }
+  {
+    const ScenarioParams s = load("s7-step");
+    ASSERT_TRUE(std::holds_alternative<HoverParams>(s.trajectory));
+    EXPECT_EQ(std::get<HoverParams>(s.trajectory).position_m, Vec3(1, 0, 1));
+    EXPECT_TRUE(s.disturbances.empty());
+    EXPECT_EQ(s.horizon_s, 30.0);
+  }
+}
+
+// ---------------------------------------------------------------- defaults
+
+TEST(ScenarioDefaults, AbsentKeysKeepStructDefaults) {
+  const ScenarioParams s = ParseScenario("name: minimal\n", "minimal.yaml");
+  ScenarioParams expected;
+  expected.name = "minimal";
+  // The dump lists every field in shortest round-trip form, so equal dumps mean equal params.
+  EXPECT_EQ(DumpScenarioYaml(s), DumpScenarioYaml(expected));
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_EQ(s.horizon_s, 100.0);
+  EXPECT_EQ(s.airframe.name, "paper");
+  EXPECT_EQ(s.airframe.mass_kg, 2.75);
+  EXPECT_EQ(s.plant.model, PlantModel::kFull);
+  EXPECT_TRUE(s.plant.motor_lag);
+  EXPECT_EQ(s.rates.physics_hz, 1000.0);
+  EXPECT_TRUE(std::holds_alternative<HelixParams>(s.trajectory));
+  EXPECT_TRUE(s.disturbances.empty());
+  EXPECT_TRUE(std::holds_alternative<PdParams>(s.controller));
+}
+
+TEST(ScenarioDefaults, PartialSectionsKeepTheOtherFields) {
+  const ScenarioParams s = ParseScenario(
+      "name: partial\n"
+      "trajectory: {type: helix, radius_m: 3}\n"
+      "rates: {log_hz: 100}\n"
+      "controller: {name: pd, max_tilt_rad: 0.4}\n"
+      "disturbances:\n",
+      "partial.yaml");
+  const auto& h = std::get<HelixParams>(s.trajectory);
+  EXPECT_EQ(h.radius_m, 3.0);
+  EXPECT_EQ(h.z0_m, HelixParams{}.z0_m);
+  EXPECT_EQ(h.angular_rate_radps, HelixParams{}.angular_rate_radps);
+  EXPECT_EQ(s.rates.log_hz, 100.0);
+  EXPECT_EQ(s.rates.inner_hz, RateParams{}.inner_hz);
+  const auto& pd = std::get<PdParams>(s.controller);
+  EXPECT_EQ(pd.max_tilt_rad, 0.4);
+  EXPECT_EQ(pd.position_kp, PdParams{}.position_kp);
+  EXPECT_TRUE(s.disturbances.empty());
+}
+
+TEST(ScenarioDefaults, AirframePresetAndFieldOverrides) {
+  const ScenarioParams s = ParseScenario(
+      "name: a\nairframe:\n  preset: realistic\n  mass_kg: 3.0\n  inertia_kgm2: [0.07, 0.07, "
+      "0.13]\n",
+      "a.yaml");
+  const QuadrotorParams realistic = RealisticAirframe();
+  EXPECT_EQ(s.airframe.name, "realistic");
+  EXPECT_EQ(s.airframe.mass_kg, 3.0);
+  EXPECT_EQ(s.airframe.inertia_kgm2, Vec3(0.07, 0.07, 0.13));
+  EXPECT_EQ(s.airframe.thrust_coeff, realistic.thrust_coeff);
+  EXPECT_EQ(s.airframe.rotor_inertia_kgm2, realistic.rotor_inertia_kgm2);
+
+  const ScenarioParams scalar = ParseScenario("name: b\nairframe: realistic\n", "b.yaml");
+  EXPECT_EQ(scalar.airframe.thrust_coeff, realistic.thrust_coeff);
+
+  // A mapping without a preset starts from the paper airframe.
+  const ScenarioParams no_preset = ParseScenario("name: c\nairframe: {mass_kg: 2.5}\n", "c.yaml");
+  EXPECT_EQ(no_preset.airframe.name, "paper");
+  EXPECT_EQ(no_preset.airframe.mass_kg, 2.5);
+  EXPECT_EQ(no_preset.airframe.thrust_coeff, PaperAirframe().thrust_coeff);
+}
+
+TEST(ScenarioDefaults, DisturbanceNamesSelectDefaults) {
+  const ScenarioParams s = ParseScenario(
+      "name: d\n"
+      "disturbances:\n"
+      "  - type: paper_random_strong\n"
+      "  - type: paper_random_yaw\n"
+      "  - {type: paper_random_strong, sigma_mps2: 0.5}\n"
+      "  - {type: step_force, start_s: 10, end_s: 20, force_N: [1, 2, 3]}\n"
+      "  - {type: step_force, end_s: null}\n"
+      "  - {type: wind, turbulence: dryden}\n",
+      "d.yaml");
+  ASSERT_EQ(s.disturbances.size(), 6u);
+  const PaperRandomParams strong = PaperRandomStrong();
+  const PaperRandomParams yaw = PaperRandomYaw();
+  EXPECT_EQ(std::get<PaperRandomParams>(s.disturbances[0]).mean_mps2, strong.mean_mps2);
+  EXPECT_EQ(std::get<PaperRandomParams>(s.disturbances[0]).sigma_mps2, strong.sigma_mps2);
+  EXPECT_EQ(std::get<PaperRandomParams>(s.disturbances[1]).yaw_mean_radps2, yaw.yaw_mean_radps2);
+  EXPECT_EQ(std::get<PaperRandomParams>(s.disturbances[2]).sigma_mps2, 0.5);
+  EXPECT_EQ(std::get<PaperRandomParams>(s.disturbances[2]).mean_mps2, strong.mean_mps2);
+  const auto& step = std::get<StepForceParams>(s.disturbances[3]);
+  ASSERT_TRUE(step.end_s.has_value());
+  EXPECT_EQ(*step.end_s, 20.0);
+  EXPECT_EQ(step.force_N, Vec3(1, 2, 3));
+  EXPECT_FALSE(std::get<StepForceParams>(s.disturbances[4]).end_s.has_value());
+  EXPECT_EQ(std::get<WindParams>(s.disturbances[5]).turbulence, TurbulenceModel::kDryden);
+}
+
+TEST(ScenarioDefaults, TrajectoryAliasAndShorthands) {
+  const ScenarioParams s = ParseScenario(
+      "name: e\ntrajectory: {type: step, position_m: [0, 1, 2]}\ncontroller: pd\n", "e.yaml");
+  ASSERT_TRUE(std::holds_alternative<HoverParams>(s.trajectory));
+  EXPECT_EQ(std::get<HoverParams>(s.trajectory).position_m, Vec3(0, 1, 2));
+  EXPECT_TRUE(std::holds_alternative<PdParams>(s.controller));
+}
+
+TEST(ScenarioDefaults, NumberSpellings) {
+  const ScenarioParams s = ParseScenario(
+      "name: n\nhorizon_s: +1.5e1\nseed: 18446744073709551615\n"
+      "initial: {position_m: [.5, -0., 3.]}\n",
+      "n.yaml");
+  EXPECT_EQ(s.horizon_s, 15.0);
+  EXPECT_EQ(s.seed, std::numeric_limits<std::uint64_t>::max());
+  EXPECT_EQ(s.initial.position_m, Vec3(0.5, 0.0, 3.0));
+  EXPECT_TRUE(std::signbit(s.initial.position_m[1]));
+}
+
+// ---------------------------------------------------------------- overrides
+
+TEST(ScenarioOverrides, ScalarVectorAndListIndex) {
+  const ScenarioParams s = LoadScenarioFile(
+      kScenarioDir / "s1-paper.yaml",
+      {"airframe.mass_kg=3", "trajectory.radius_m=1.5", "disturbances.0.start_s=30",
+       "controller.position_kp=[1,1,2]", "seed=7", "plant.model=design"});
+  EXPECT_EQ(s.airframe.mass_kg, 3.0);
+  EXPECT_EQ(s.airframe.name, "paper");  // the scalar `airframe: paper` became {preset: paper, ...}
+  EXPECT_EQ(std::get<HelixParams>(s.trajectory).radius_m, 1.5);
+  EXPECT_EQ(std::get<HelixParams>(s.trajectory).z0_m, 1.0);
+  EXPECT_EQ(std::get<PaperRandomParams>(s.disturbances[0]).start_s, 30.0);
+  EXPECT_EQ(std::get<PaperRandomParams>(s.disturbances[0]).sigma_mps2, 0.4);
+  EXPECT_EQ(std::get<PdParams>(s.controller).position_kp, Vec3(1, 1, 2));
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.plant.model, PlantModel::kDesign);  // `plant` is absent in the file
+}
+
+TEST(ScenarioOverrides, BracketIndexWholeSectionsAndOrder) {
+  const ScenarioParams s =
+      LoadScenarioFile(kScenarioDir / "s1-paper.yaml",
+                       {"disturbances[0].start_s=31", "trajectory={type: circle, radius_m: 3}",
+                        "trajectory.height_m=2", "horizon_s=10", "horizon_s=20",
+                        "airframe=realistic", "initial.position_m=[0, 0, 0.5]"});
+  EXPECT_EQ(std::get<PaperRandomParams>(s.disturbances[0]).start_s, 31.0);
+  const auto& c = std::get<CircleParams>(s.trajectory);
+  EXPECT_EQ(c.radius_m, 3.0);
+  EXPECT_EQ(c.height_m, 2.0);
+  EXPECT_EQ(s.horizon_s, 20.0);  // later overrides win
+  EXPECT_EQ(s.airframe.name, "realistic");
+  EXPECT_EQ(s.initial.position_m, Vec3(0, 0, 0.5));
+}
+
+TEST(ScenarioOverrides, ListElementInTheFile) {
+  // s0-nominal writes initial.position_m, so one element can be set.
+  const ScenarioParams s =
+      LoadScenarioFile(kScenarioDir / "s0-nominal.yaml", {"initial.position_m.2=0.5"});
+  EXPECT_EQ(s.initial.position_m, Vec3(0, 0, 0.5));
+}
+
+TEST(ScenarioOverrides, ReplaceAndClearDisturbances) {
+  const ScenarioParams none = LoadScenarioFile(kScenarioDir / "s1-paper.yaml", {"disturbances=[]"});
+  EXPECT_TRUE(none.disturbances.empty());
+  const ScenarioParams wind = LoadScenarioFile(kScenarioDir / "s0-nominal.yaml",
+                                               {"disturbances=[{type: wind, start_s: 5}]"});
+  ASSERT_EQ(wind.disturbances.size(), 1u);
+  EXPECT_EQ(std::get<WindParams>(wind.disturbances[0]).start_s, 5.0);
+}
+
+TEST(ScenarioOverrides, ErrorsNameTheOverride) {
+  const auto path = kScenarioDir / "s1-paper.yaml";
+  const auto error = [&](std::string override_text) {
+    return ErrorOf([&] { LoadScenarioFile(path, {std::move(override_text)}); });
+  };
+  EXPECT_EQ(
+      error("trajectory.radiuss_m=1")
+          .rfind("--set: trajectory.radiuss_m: unknown key; valid keys for a helix trajectory: "
+                 "type, center_m, radius_m",
+                 0),
+      0u)
+      << error("trajectory.radiuss_m=1");
+  EXPECT_EQ(error("colour=red").rfind("--set: colour: unknown key; valid keys at the top level", 0),
+            0u);
+  EXPECT_EQ(error("airframe.mass_kg=-1"), "--set: airframe.mass_kg: -1 must be in (0, 1000]");
+  EXPECT_EQ(error("horizon_s=abc"), "--set: horizon_s: expected a number, got 'abc'");
+  EXPECT_EQ(error("disturbances.3.start_s=1"),
+            "--set: disturbances[3].start_s: index 3 out of range: 'disturbances' has 1 entries");
+  EXPECT_EQ(error("seed.x=1"), "--set: seed.x: 'seed' is a value, not a mapping");
+  EXPECT_EQ(error("horizon_s"),
+            "--set: horizon_s: expected dotted.key=value (e.g. airframe.mass_kg=3)");
+  EXPECT_EQ(error("a..b=1").rfind("--set: a..b: malformed key", 0), 0u) << error("a..b=1");
+  EXPECT_EQ(error("horizon_s=[1").rfind("--set: horizon_s: YAML syntax error in the value", 0), 0u)
+      << error("horizon_s=[1");
+  EXPECT_EQ(error("trajectory.0=1"), "--set: trajectory[0]: 'trajectory' is not a list");
+  EXPECT_EQ(error("initial.position_m.2=0.5"),
+            "--set: initial.position_m[2]: 'initial.position_m' is not in the file, so it has no "
+            "entries to index; set the whole list instead (initial.position_m=[...])");
+  EXPECT_EQ(error("trajectory.center_m=[1, 2]"),
+            "--set: trajectory.center_m: expected a list of 3 numbers, got a list of 2");
+  EXPECT_EQ(
+      error("disturbances.0.rotor=5")
+          .rfind("--set: disturbances[0].rotor: unknown key; valid keys for a paper_random", 0),
+      0u);
+}
+
+// A problem in a file key that an override did not touch still points into the file.
+TEST(ScenarioOverrides, FileProblemsKeepTheirLine) {
+  const std::string text = "name: x\nhorizon_s: 10\nairframe:\n  mass_kg: -2\n";
+  EXPECT_EQ(ErrorOf([&] { ParseScenario(text, "x.yaml", {"horizon_s=20"}); }),
+            "x.yaml:4: airframe.mass_kg: -2 must be in (0, 1000]");
+}
+
+// ---------------------------------------------------------------- dump round trip
+
+ScenarioParams RoundTrip(const ScenarioParams& s) {
+  return ParseScenario(DumpScenarioYaml(s), "dump.yaml");
+}
+
+TEST(DumpScenarioYaml, ShippedScenariosRoundTrip) {
+  for (const auto& file : ShippedScenarios()) {
+    SCOPED_TRACE(file.string());
+    const ScenarioParams s = LoadScenarioFile(file);
+    const std::string dump = DumpScenarioYaml(s);
+    EXPECT_EQ(DumpScenarioYaml(RoundTrip(s)), dump);
+    // Fully resolved: every section is written even where the file left it out.
+    for (const char* key :
+         {"\nseed: ", "\nhorizon_s: ", "\nairframe:\n  preset: ", "\nplant:\n", "\nrates:\n",
+          "\ninitial:\n", "\ntrajectory:\n  type: ", "\ndisturbances:",
+          "\ncontroller:\n  name: pd\n", "\n  motor_time_constant_s: ", "\n  position_kp: ["}) {
+      EXPECT_NE(dump.find(key), std::string::npos) << key;
+    }
+  }
+}
+
+TEST(DumpScenarioYaml, ExactValuesSurvive) {
+  ScenarioParams s;
+  s.name = "tricky \"name\": with\ttabs, \\ and\nnewlines, ünïcode, # hash";
+  s.description = "";
+  s.seed = std::numeric_limits<std::uint64_t>::max();
+  s.horizon_s = 1.0 / 3.0;
+  s.airframe = RealisticAirframe();
+  s.airframe.mass_kg = 0.1 + 0.2;  // 0.30000000000000004
+  s.airframe.inertia_kgm2 = Vec3(1e-300, 2.5e-3, 2.5e-3);
+  s.plant.model = PlantModel::kDesign;
+  s.plant.motor_lag = false;
+  s.rates.log_hz = 50.0;
+  s.initial.start_on_path = true;
+  s.initial.position_m = Vec3(-0.0, 123.456789125, -1e-7);
+  HelixParams h;
+  h.heading_follows_path = true;
+  h.phase_rad = kPi;
+  s.trajectory = h;
+  StepForceParams step;
+  step.start_s = 10.0;
+  step.end_s = 12.5;
+  step.torque_Nm = Vec3(0.01, -0.02, 0.03);
+  PayloadParams payload;
+  payload.release_s = 60.0;
+  WindParams wind;
+  wind.turbulence = TurbulenceModel::kDryden;
+  RotorLossParams loss;
+  loss.rotor = 3;
+  s.disturbances = {PaperRandomYaw(),
+                    step,
+                    payload,
+                    wind,
+                    loss,
+                    ParameterMismatchParams{},
+                    GpsOutageParams{},
+                    AccelBiasStepParams{},
+                    StepForceParams{}};
+  PdParams pd;
+  pd.attitude_kd = Vec3(25.2, 25.2, 2.0 / 3.0);
+  s.controller = pd;
+
+  const std::string dump = DumpScenarioYaml(s);
+  const ScenarioParams r = RoundTrip(s);
+  EXPECT_EQ(DumpScenarioYaml(r), dump);
+  EXPECT_EQ(r.name, s.name);
+  EXPECT_EQ(r.seed, s.seed);
+  EXPECT_EQ(r.horizon_s, s.horizon_s);
+  EXPECT_EQ(r.airframe.name, "realistic");
+  EXPECT_EQ(r.airframe.mass_kg, s.airframe.mass_kg);
+  EXPECT_EQ(r.airframe.inertia_kgm2, s.airframe.inertia_kgm2);
+  EXPECT_EQ(r.airframe.drag_coeff, s.airframe.drag_coeff);
+  EXPECT_EQ(r.plant.model, PlantModel::kDesign);
+  EXPECT_FALSE(r.plant.motor_lag);
+  EXPECT_TRUE(r.initial.start_on_path);
+  EXPECT_EQ(r.initial.position_m, s.initial.position_m);
+  EXPECT_TRUE(std::signbit(r.initial.position_m[0]));
+  EXPECT_TRUE(std::get<HelixParams>(r.trajectory).heading_follows_path);
+  EXPECT_EQ(std::get<HelixParams>(r.trajectory).phase_rad, kPi);
+  ASSERT_EQ(r.disturbances.size(), s.disturbances.size());
+  for (std::size_t i = 0; i < s.disturbances.size(); ++i) {
+    EXPECT_EQ(r.disturbances[i].index(), s.disturbances[i].index()) << i;
+  }
+  EXPECT_EQ(std::get<PaperRandomParams>(r.disturbances[0]).yaw_mean_radps2, 0.2);
+  EXPECT_EQ(std::get<StepForceParams>(r.disturbances[1]).end_s, std::optional<double>(12.5));
+  EXPECT_EQ(std::get<StepForceParams>(r.disturbances[1]).torque_Nm, step.torque_Nm);
+  EXPECT_EQ(std::get<PayloadParams>(r.disturbances[2]).release_s, std::optional<double>(60.0));
+  EXPECT_EQ(std::get<WindParams>(r.disturbances[3]).turbulence, TurbulenceModel::kDryden);
+  EXPECT_EQ(std::get<RotorLossParams>(r.disturbances[4]).rotor, 3);
+  EXPECT_FALSE(std::get<StepForceParams>(r.disturbances[8]).end_s.has_value());
+  EXPECT_EQ(std::get<PdParams>(r.controller).attitude_kd, pd.attitude_kd);
+  // Shortest round-trip text, not 17 digits.
+  EXPECT_NE(dump.find("mass_kg: 0.30000000000000004\n"), std::string::npos);
+  EXPECT_NE(dump.find("  hold_s: 0.1\n"), std::string::npos);
+}
+
+TEST(DumpScenarioYaml, EveryTrajectoryKindRoundTrips) {
+  for (const auto& kind : config_internal::TrajectoryKindTable()) {
+    SCOPED_TRACE(std::string(kind.name));
+    ScenarioParams s;
+    s.trajectory = kind.make();
+    const std::string dump = DumpScenarioYaml(s);
+    const std::string canonical = kind.alias ? "hover" : std::string(kind.name);
+    EXPECT_NE(dump.find("trajectory:\n  type: " + canonical + "\n"), std::string::npos);
+    const ScenarioParams r = RoundTrip(s);
+    EXPECT_EQ(r.trajectory.index(), s.trajectory.index());
+    EXPECT_EQ(TrajectoryKindName(r.trajectory), canonical);
+    EXPECT_EQ(DumpScenarioYaml(r), dump);
+  }
+}
+
+TEST(DumpScenarioYaml, EveryDisturbanceKindRoundTrips) {
+  for (const auto& kind : config_internal::DisturbanceKindTable()) {
+    SCOPED_TRACE(std::string(kind.name));
+    ScenarioParams s;
+    s.disturbances = {kind.make()};
+    const ScenarioParams r = RoundTrip(s);
+    ASSERT_EQ(r.disturbances.size(), 1u);
+    EXPECT_EQ(r.disturbances[0].index(), s.disturbances[0].index());
+    EXPECT_EQ(config_internal::DisturbanceTypeName(r.disturbances[0]),
+              DisturbanceKindName(r.disturbances[0]));
+    EXPECT_EQ(DumpScenarioYaml(r), DumpScenarioYaml(s));
+  }
+}
+
+TEST(DumpScenarioYaml, EveryControllerRoundTrips) {
+  for (const auto& entry : ControllerRegistry()) {
+    SCOPED_TRACE(std::string(entry.name));
+    ScenarioParams s;
+    s.controller = entry.defaults;
+    const ScenarioParams r = RoundTrip(s);
+    EXPECT_EQ(ControllerName(r.controller), entry.name);
+    EXPECT_EQ(DumpScenarioYaml(r), DumpScenarioYaml(s));
+  }
+}
+
+// ---------------------------------------------------------------- name tables
+
+// Every variant alternative has a name in the table, and the table agrees with the modules' own
+// names (TrajectoryKindName / DisturbanceKindName).
+template <class Variant, class F>
+void ForEachAlternative(F&& f) {
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    (f(Variant(std::in_place_index<I>)), ...);
+  }
+  (std::make_index_sequence<std::variant_size_v<Variant>>{});
+}
+
+TEST(KindTables, CoverEveryAlternative) {
+  ForEachAlternative<TrajectoryParams>([](const TrajectoryParams& p) {
+    EXPECT_EQ(config_internal::TrajectoryTypeName(p), TrajectoryKindName(p));
+    EXPECT_NE(config_internal::FindTrajectoryKind(TrajectoryKindName(p)), nullptr);
+  });
+  ForEachAlternative<DisturbanceParams>([](const DisturbanceParams& p) {
+    EXPECT_EQ(config_internal::DisturbanceTypeName(p), DisturbanceKindName(p));
+    EXPECT_NE(config_internal::FindDisturbanceKind(DisturbanceKindName(p)), nullptr);
+  });
+}
+
+TEST(KindTables, ListedNames) {
+  std::vector<std::string> trajectories;
+  for (const auto& k : TrajectoryKinds()) trajectories.emplace_back(k.name);
+  EXPECT_EQ(trajectories,
+            (std::vector<std::string>{"helix", "circle", "diamond", "hover", "lemniscate"}));
+  std::vector<std::string> disturbances;
+  for (const auto& k : DisturbanceKinds()) disturbances.emplace_back(k.name);
+  EXPECT_EQ(disturbances,
+            (std::vector<std::string>{"paper_random", "paper_random_strong", "paper_random_yaw",
+                                      "wind", "step_force", "payload", "rotor_loss",
+                                      "parameter_mismatch", "gps_outage", "accel_bias_step"}));
+  for (const auto& k : DisturbanceKinds()) EXPECT_FALSE(k.description.empty()) << k.name;
+  for (const auto& k : TrajectoryKinds()) EXPECT_FALSE(k.description.empty()) << k.name;
+}
+
+}  // namespace
+}  // namespace rotorlab
