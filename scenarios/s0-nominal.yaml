@@ -15,4 +15,4 @@ trajectory:
   z0_m: 1
   climb_rate_mps: 0.1
 disturbances: []
-controller: {name: pd}
+controller: {name: dlsdf}

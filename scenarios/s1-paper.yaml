@@ -14,4 +14,4 @@ disturbances:
     sigma_mps2: 0.4
     hold_s: 0.1
     filter_tau_s: 0.3
-controller: {name: pd}
+controller: {name: dlsdf}

@@ -12,4 +12,4 @@ disturbances:
     start_s: 25
     mean_mps2: [1.5, -1.5, -2.0]
     sigma_mps2: 1.0
-controller: {name: pd}
+controller: {name: dlsdf}

@@ -17,4 +17,4 @@ disturbances:
     gust_start_s: 40
     gust_duration_s: 3
     turbulence: none
-controller: {name: pd}
+controller: {name: dlsdf}

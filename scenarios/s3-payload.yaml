@@ -12,4 +12,4 @@ disturbances:
     added_mass_kg: 0.2
     start_s: 40
     release_s: null          # never released
-controller: {name: pd}
+controller: {name: dlsdf}

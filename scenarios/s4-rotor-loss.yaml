@@ -11,4 +11,4 @@ disturbances:
     rotor: 1
     effectiveness: 0.8
     start_s: 50
-controller: {name: pd}
+controller: {name: dlsdf}

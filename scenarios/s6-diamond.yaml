@@ -8,4 +8,4 @@ airframe: paper
 trajectory: {type: diamond, half_diagonal_m: 2, height_m: 1, edge_time_s: 5}
 disturbances:
   - {type: paper_random, start_s: 25, mean_mps2: [0.5, -0.4, -0.6], sigma_mps2: 0.4}
-controller: {name: pd}
+controller: {name: dlsdf}

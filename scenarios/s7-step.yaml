@@ -9,4 +9,4 @@ airframe: paper
 initial: {start_on_path: false, position_m: [0, 0, 0]}
 trajectory: {type: hover, position_m: [1, 0, 1], yaw_rad: 0}
 disturbances: []
-controller: {name: pd}
+controller: {name: dlsdf}

@@ -1,4 +1,5 @@
 # One folder per module; each test executable is labelled unit | property | golden | integration.
+add_subdirectory(support)
 add_subdirectory(core)
 add_subdirectory(dynamics)
 add_subdirectory(trajectory)

@@ -12,7 +12,8 @@ if(GIT_FOUND)
 endif()
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/rotorlab_version.h @ONLY)
 
-add_executable(rotorlab main.cc cmd_list.cc cmd_validate.cc cmd_simulate.cc)
+add_executable(rotorlab main.cc cmd_list.cc cmd_validate.cc cmd_simulate.cc cmd_analyze.cc
+                        cmd_export_fll.cc)
 target_include_directories(rotorlab PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated
                                             ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotorlab PRIVATE rotorlab::sim rotorlab::config rotorlab::io CLI11::CLI11)

@@ -29,19 +29,7 @@ struct SimulateOptions {
 };
 
 ScenarioParams LoadWithOptions(const SimulateOptions& opt) {
-  ScenarioParams s = LoadScenarioFile(opt.scenario, opt.overrides);
-  if (!opt.controller.empty() && ControllerName(s.controller) != opt.controller) {
-    if (FindController(opt.controller) == nullptr) {
-      std::string names;
-      for (const auto& e : ControllerRegistry()) names += (names.empty() ? "" : ", ") + std::string(e.name);
-      throw ConfigError(ConfigError::Location{"--controller", 0, "controller"},
-                        fmt::format("unknown controller '{}' (valid: {})", opt.controller, names));
-    }
-    // A different controller starts from its own defaults; --set may then tune it.
-    std::vector<std::string> overrides = {fmt::format("controller={{name: {}}}", opt.controller)};
-    overrides.insert(overrides.end(), opt.overrides.begin(), opt.overrides.end());
-    s = LoadScenarioFile(opt.scenario, overrides);
-  }
+  ScenarioParams s = LoadScenarioWithController(opt.scenario, opt.controller, opt.overrides);
   if (opt.seed) {
     if (*opt.seed < 0) {
       throw ConfigError(ConfigError::Location{"--seed", 0, "seed"},
@@ -83,6 +71,25 @@ nlohmann::json SummaryJson(const ScenarioParams& s, const SimResult& r,
 }
 
 }  // namespace
+
+ScenarioParams LoadScenarioWithController(const std::string& file, const std::string& controller,
+                                          const std::vector<std::string>& overrides) {
+  if (controller.empty() || ControllerName(LoadScenarioFile(file).controller) == controller) {
+    return LoadScenarioFile(file, overrides);
+  }
+  if (FindController(controller) == nullptr) {
+    std::string names;
+    for (const auto& e : ControllerRegistry()) {
+      names += fmt::format("{}{}", names.empty() ? "" : ", ", e.name);
+    }
+    throw ConfigError(ConfigError::Location{"--controller", 0, "controller"},
+                      fmt::format("unknown controller '{}' (valid: {})", controller, names));
+  }
+  // A different controller starts from its own defaults; --set may then tune it.
+  std::vector<std::string> all = {fmt::format("controller={{name: {}}}", controller)};
+  all.insert(all.end(), overrides.begin(), overrides.end());
+  return LoadScenarioFile(file, all);
+}
 
 void RegisterSimulate(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<SimulateOptions>();

@@ -2,7 +2,12 @@
 // Subcommands of the rotorlab CLI. Each Register* adds its CLI11 subcommand; the callback sets the
 // process exit code. Exit codes: 0 success, 1 internal/IO failure, 2 bad input (one line on stderr).
 
+#include <string>
+#include <vector>
+
 #include <CLI/CLI.hpp>
+
+#include "rotorlab/sim/scenario.h"
 
 namespace rotorlab::cli {
 
@@ -13,5 +18,12 @@ inline constexpr int kExitBadInput = 2;
 void RegisterList(CLI::App& app, int& exit_code);
 void RegisterValidate(CLI::App& app, int& exit_code);
 void RegisterSimulate(CLI::App& app, int& exit_code);
+void RegisterAnalyze(CLI::App& app, int& exit_code);
+void RegisterExportFll(CLI::App& app, int& exit_code);
+
+// Loads a scenario with --set overrides, switching to `controller` (with its defaults) when it
+// names a different controller than the file. Throws ConfigError for bad input.
+ScenarioParams LoadScenarioWithController(const std::string& file, const std::string& controller,
+                                          const std::vector<std::string>& overrides);
 
 }  // namespace rotorlab::cli

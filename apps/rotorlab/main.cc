@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   rotorlab::cli::RegisterList(app, exit_code);
   rotorlab::cli::RegisterValidate(app, exit_code);
   rotorlab::cli::RegisterSimulate(app, exit_code);
+  rotorlab::cli::RegisterAnalyze(app, exit_code);
+  rotorlab::cli::RegisterExportFll(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -36,6 +36,14 @@ struct EnumNames<PlantModel> {
 };
 
 template <>
+struct EnumNames<fuzzy::TNorm> {
+  static constexpr std::array<std::pair<std::string_view, fuzzy::TNorm>, 2> kValues{{
+      {"product", fuzzy::TNorm::kProduct},
+      {"min", fuzzy::TNorm::kMinimum},
+  }};
+};
+
+template <>
 struct EnumNames<TurbulenceModel> {
   static constexpr std::array<std::pair<std::string_view, TurbulenceModel>, 2> kValues{{
       {"none", TurbulenceModel::kNone},
@@ -203,6 +211,97 @@ void VisitFields(V& v, PdParams& p) {
   v("attitude_kp", p.attitude_kp);
   v("attitude_kd", p.attitude_kd);
   v("max_tilt_rad", p.max_tilt_rad);
+}
+
+// The reaching law is not a key: the controller name (smc, smc_sat, fsmc, dlsdf) fixes it.
+template <class V>
+void VisitFields(V& v, SlidingChannelGains& p) {
+  v("lambda", p.lambda);
+  v("rho", p.rho);
+  v("k", p.k);
+  v("phi_s", p.phi_s);
+  v("beta_r", p.beta_r);
+}
+
+template <class V>
+void VisitFields(V& v, SlidingModeParams& p) {
+  v("x", p.x);
+  v("y", p.y);
+  v("z", p.z);
+  v("roll", p.roll);
+  v("pitch", p.pitch);
+  v("yaw", p.yaw);
+  v("t_norm", p.t_norm);
+  v("alpha", p.alpha);
+  v("max_tilt_rad", p.max_tilt_rad);
+  v("min_vertical_accel_g", p.min_vertical_accel_g);
+  v("min_cos_tilt", p.min_cos_tilt);
+  v("command_filter_omega_radps", p.command_filter_omega_radps);
+  v("command_filter_zeta", p.command_filter_zeta);
+  v("exact_inverse_mapping", p.exact_inverse_mapping);
+  v("surface_from_lqr", p.surface_from_lqr);
+  v("lqr_q_position", p.lqr_q_position);
+  v("lqr_q_attitude", p.lqr_q_attitude);
+}
+
+template <class V>
+void VisitFields(V& v, PidParams& p) {
+  v("position_p", p.position_p);
+  v("max_velocity_xy_mps", p.max_velocity_xy_mps);
+  v("max_velocity_up_mps", p.max_velocity_up_mps);
+  v("max_velocity_down_mps", p.max_velocity_down_mps);
+  v("velocity_p", p.velocity_p);
+  v("velocity_i", p.velocity_i);
+  v("velocity_d", p.velocity_d);
+  v("velocity_integrator_limit_mps2", p.velocity_integrator_limit_mps2);
+  v("velocity_d_cutoff_hz", p.velocity_d_cutoff_hz);
+  v("max_tilt_rad", p.max_tilt_rad);
+  v("min_thrust_frac", p.min_thrust_frac);
+  v("max_thrust_frac", p.max_thrust_frac);
+  v("attitude_p", p.attitude_p);
+  v("yaw_weight", p.yaw_weight);
+  v("max_rate_radps", p.max_rate_radps);
+  v("rate_p", p.rate_p);
+  v("rate_i", p.rate_i);
+  v("rate_d", p.rate_d);
+  v("rate_integrator_limit_radps2", p.rate_integrator_limit_radps2);
+  v("rate_d_cutoff_hz", p.rate_d_cutoff_hz);
+}
+
+template <class V>
+void VisitFields(V& v, LqrParams& p) {
+  v("position_q", p.position_q);
+  v("position_qd", p.position_qd);
+  v("position_r", p.position_r);
+  v("attitude_q", p.attitude_q);
+  v("attitude_qd", p.attitude_qd);
+  v("attitude_r", p.attitude_r);
+  v("max_tilt_rad", p.max_tilt_rad);
+  v("min_vertical_accel_g", p.min_vertical_accel_g);
+  v("min_cos_tilt", p.min_cos_tilt);
+}
+
+template <class V>
+void VisitFields(V& v, Se3Params& p) {
+  v("position_gain", p.position_gain);
+  v("velocity_gain", p.velocity_gain);
+  v("attitude_gain", p.attitude_gain);
+  v("rate_gain", p.rate_gain);
+  v("min_vertical_accel_g", p.min_vertical_accel_g);
+  v("desired_rate_feedforward", p.desired_rate_feedforward);
+}
+
+template <class V>
+void VisitFields(V& v, SuperTwistingParams& p) {
+  v("position_lambda", p.position_lambda);
+  v("position_lipschitz", p.position_lipschitz);
+  v("attitude_lambda", p.attitude_lambda);
+  v("attitude_lipschitz", p.attitude_lipschitz);
+  v("max_tilt_rad", p.max_tilt_rad);
+  v("min_vertical_accel_g", p.min_vertical_accel_g);
+  v("min_cos_tilt", p.min_cos_tilt);
+  v("command_filter_omega_radps", p.command_filter_omega_radps);
+  v("command_filter_zeta", p.command_filter_zeta);
 }
 
 // ---- the whole file, in the order DumpScenarioYaml writes it ----

@@ -1,3 +1,20 @@
+# Controllers (spec §5-§8) and their pure laws. One entry per controller in controller_registry.cc.
 rotorlab_add_module(control
   SOURCES controller_params.cc controller_registry.cc pd_controller.cc
-  DEPS core dynamics)
+          lqr_controller.cc
+          pid_controller.cc
+          pid_params.cc
+          se3_controller.cc
+          se3_params.cc
+          sliding_mode_controller.cc
+          sliding_mode_params.cc
+          super_twisting_controller.cc
+          super_twisting_params.cc
+          laws/command_filter.cc
+          laws/linear_analysis.cc
+          laws/lqr_design.cc
+          laws/phase_plane.cc
+          laws/riccati.cc
+          laws/sliding_law.cc
+          laws/tanh_mapping.cc
+  DEPS core dynamics fuzzy)

@@ -4,6 +4,11 @@
 
 #include <variant>
 
+#include "rotorlab/control/lqr_params.h"
+#include "rotorlab/control/pid_params.h"
+#include "rotorlab/control/se3_params.h"
+#include "rotorlab/control/sliding_mode_params.h"
+#include "rotorlab/control/super_twisting_params.h"
 #include "rotorlab/core/types.h"
 #include "rotorlab/core/validation.h"
 
@@ -22,7 +27,9 @@ struct PdParams {
   ValidationIssues Validate() const;
 };
 
-using ControllerParams = std::variant<PdParams>;
+using ControllerParams =
+    std::variant<PdParams, SlidingModeParams, PidParams, LqrParams, Se3Params,
+                 SuperTwistingParams>;
 
 ValidationIssues ValidateController(const ControllerParams& params);
 

@@ -173,13 +173,68 @@ TEST_F(Cli, BadInputNeverDestroysEarlierResults) {
 TEST_F(Cli, DivergedRunIsAResult) {
   const fs::path out = dir_ / "div";
   // An absurd attitude gain makes the discrete inner loop unstable: the run must end cleanly.
-  const Result r = Run("simulate scenarios/s7-step.yaml --set controller.attitude_kp=[900000,900000,36]"
+  const Result r = Run("simulate scenarios/s7-step.yaml --controller pd"
+                       " --set controller.attitude_kp=[900000,900000,36]"
                        " --set controller.attitude_kd=[9000,9000,12] --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = nlohmann::json::parse(ReadFile(out / "summary.json"));
   EXPECT_EQ(summary["exit_status"], "diverged");
   EXPECT_NE(summary["divergence_reason"], "none");
   EXPECT_LT(summary["end_time_s"].get<double>(), 30.0);
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(Cli, ListsEveryController) {
+  const Result r = Run("list controllers");
+  ASSERT_EQ(r.exit_code, 0);
+  for (const char* c : {"smc", "fsmc", "dlsdf", "smc_sat", "pid", "lqr", "se3", "stsmc", "pd"}) {
+    EXPECT_NE(r.out.find(std::string("  ") + c + " "), std::string::npos) << c;
+  }
+}
+
+TEST_F(Cli, AnalyzeGivesTheLinearisedGainsAndTheRiccatiSolution) {
+  const Result r = Run("analyze scenarios/s1-paper.yaml --controller dlsdf");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["channels"].size(), 6u);
+  // Spec §7.5 (T-C7): phi K_p = 200.2, K_d = 28; x K_p = 2.55.
+  EXPECT_NEAR(j["channels"][3]["linearised_kp"].get<double>(), 200.2, 1e-9);
+  EXPECT_NEAR(j["channels"][3]["linearised_kd"].get<double>(), 28.0, 1e-9);
+  EXPECT_NEAR(j["channels"][0]["linearised_kp"].get<double>(), 2.55, 1e-9);
+  for (const auto& ch : j["channels"]) {
+    for (const auto& pole : ch["poles"]) EXPECT_LT(pole[0].get<double>(), 0.0);
+  }
+  // Spec §8: K = [52.16, 5.216] for phi, residual tiny.
+  const auto& lqr = j["attitude_lqr_surface"];
+  EXPECT_NEAR(lqr["K"][0][0].get<double>(), 52.16, 1e-6);
+  EXPECT_NEAR(lqr["K"][0][1].get<double>(), 5.216, 1e-6);
+  EXPECT_LT(lqr["riccati_relative_residual"].get<double>(), 1e-9);
+  EXPECT_EQ(Run("analyze scenarios/s1-paper.yaml --controller nope").exit_code, 2);
+  // Every registered controller can be analysed.
+  for (const char* c : {"smc", "fsmc", "pid", "lqr", "se3", "stsmc", "pd"}) {
+    const Result a = Run(std::string("analyze scenarios/s0-nominal.yaml --controller ") + c);
+    EXPECT_EQ(a.exit_code, 0) << c << a.err;
+    EXPECT_TRUE(nlohmann::json::accept(a.out)) << c;
+  }
+}
+
+TEST_F(Cli, ExportFllWritesTheRuleBase) {
+  const Result r = Run("export-fll --controller fsmc");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("Engine:"), std::string::npos);
+  int rules = 0;
+  for (std::size_t pos = 0; (pos = r.out.find("rule: if", pos)) != std::string::npos; ++pos) ++rules;
+  EXPECT_EQ(rules, 49);
+  const fs::path out = dir_ / "dlsdf.fll";
+  const Result d = Run("export-fll --controller dlsdf --channel roll --out " + out.string());
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  const std::string text = ReadFile(out);
+  EXPECT_NE(text.find("# channel roll: lambda=10"), std::string::npos) << text;
+  EXPECT_EQ(Run("export-fll --controller dlsdf --channel q").exit_code, 2);
+  EXPECT_EQ(Run("export-fll --controller pid").exit_code, 2);
 }
 
 }  // namespace

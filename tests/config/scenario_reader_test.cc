@@ -57,7 +57,7 @@ TEST(ShippedScenarios, EveryFileParsesAndValidates) {
     EXPECT_TRUE(s.Validate().empty());
     EXPECT_EQ(s.name, file.stem().string()) << "name should match the file name";
     EXPECT_FALSE(s.description.empty());
-    EXPECT_EQ(ControllerName(s.controller), "pd");
+    EXPECT_EQ(ControllerName(s.controller), "dlsdf") << "the shipped scenarios fly the proposed controller";
     EXPECT_TRUE(names.insert(s.name).second) << "duplicate scenario name " << s.name;
     EXPECT_EQ(s.horizon_s, s.name == "s7-step" ? 30.0 : 100.0);
   }
@@ -262,14 +262,15 @@ TEST(ScenarioOverrides, ScalarVectorAndListIndex) {
   const ScenarioParams s = LoadScenarioFile(
       kScenarioDir / "s1-paper.yaml",
       {"airframe.mass_kg=3", "trajectory.radius_m=1.5", "disturbances.0.start_s=30",
-       "controller.position_kp=[1,1,2]", "seed=7", "plant.model=design"});
+       "controller.x.k=0.7", "seed=7", "plant.model=design"});
   EXPECT_EQ(s.airframe.mass_kg, 3.0);
   EXPECT_EQ(s.airframe.name, "paper");  // the scalar `airframe: paper` became {preset: paper, ...}
   EXPECT_EQ(std::get<HelixParams>(s.trajectory).radius_m, 1.5);
   EXPECT_EQ(std::get<HelixParams>(s.trajectory).z0_m, 1.0);
   EXPECT_EQ(std::get<PaperRandomParams>(s.disturbances[0]).start_s, 30.0);
   EXPECT_EQ(std::get<PaperRandomParams>(s.disturbances[0]).sigma_mps2, 0.4);
-  EXPECT_EQ(std::get<PdParams>(s.controller).position_kp, Vec3(1, 1, 2));
+  EXPECT_EQ(std::get<SlidingModeParams>(s.controller).x.k, 0.7);
+  EXPECT_EQ(std::get<SlidingModeParams>(s.controller).x.lambda, 0.8);  // the rest of x stays
   EXPECT_EQ(s.seed, 7u);
   EXPECT_EQ(s.plant.model, PlantModel::kDesign);  // `plant` is absent in the file
 }
@@ -364,7 +365,7 @@ TEST(DumpScenarioYaml, ShippedScenariosRoundTrip) {
     for (const char* key :
          {"\nseed: ", "\nhorizon_s: ", "\nairframe:\n  preset: ", "\nplant:\n", "\nrates:\n",
           "\ninitial:\n", "\ntrajectory:\n  type: ", "\ndisturbances:",
-          "\ncontroller:\n  name: pd\n", "\n  motor_time_constant_s: ", "\n  position_kp: ["}) {
+          "\ncontroller:\n  name: dlsdf\n", "\n  motor_time_constant_s: ", "\n  x:\n    lambda: "}) {
       EXPECT_NE(dump.find(key), std::string::npos) << key;
     }
   }

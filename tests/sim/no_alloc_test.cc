@@ -1,26 +1,9 @@
 // The simulation step allocates nothing after construction (DEVELOPERS.md, issue 2).
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <gtest/gtest.h>
 
+#include "allocation_counter.h"
+#include "rotorlab/control/controller_registry.h"
 #include "rotorlab/sim/simulator.h"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace rotorlab {
 namespace {
@@ -31,22 +14,19 @@ void ExpectNoAllocationInSteps(const ScenarioParams& s) {
   SimLog log(LogCapacity(s));
   for (int i = 0; i < 200 && sim.Step(log); ++i) {
   }
-  g_allocations = 0;
-  g_counting = true;
+  testing::StartCountingAllocations();
   while (sim.Step(log)) {
   }
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0) << "heap allocations inside Simulation::Step()";
+  EXPECT_EQ(testing::StopCountingAllocations(), 0) << "heap allocations inside Simulation::Step()";
   EXPECT_EQ(sim.status().exit, SimExit::kCompleted);
 }
 
 TEST(NoAllocation, CountingWorks) {
-  g_allocations = 0;
-  g_counting = true;
-  auto* p = new double(1.0);
-  g_counting = false;
+  testing::StartCountingAllocations();
+  double* volatile p = new double(1.0);  // volatile: the new/delete pair must not be elided
+  const long n = testing::StopCountingAllocations();
   delete p;
-  EXPECT_EQ(g_allocations.load(), 1);
+  EXPECT_EQ(n, 1);
 }
 
 TEST(NoAllocation, StepWithEveryDisturbance) {
@@ -63,6 +43,17 @@ TEST(NoAllocation, StepWithEveryDisturbance) {
                     GpsOutageParams{6.0, 1.0}, AccelBiasStepParams{7.0, Vec3(0.1, 0, 0)},
                     ParameterMismatchParams{0.1, 0.0, 0.0, 0.0, 0.0}};
   ExpectNoAllocationInSteps(s);
+}
+
+TEST(NoAllocation, EveryRegisteredController) {
+  for (const auto& entry : ControllerRegistry()) {
+    SCOPED_TRACE(std::string(entry.name));
+    ScenarioParams s;
+    s.horizon_s = 4.0;
+    s.disturbances = {PaperRandomParams{1.0}};
+    s.controller = entry.defaults;
+    ExpectNoAllocationInSteps(s);
+  }
 }
 
 TEST(NoAllocation, DesignModelWithoutMotorLag) {

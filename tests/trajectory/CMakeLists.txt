@@ -6,4 +6,4 @@ rotorlab_add_test(test_trajectory
 # Sample() allocates nothing; replaces global operator new, hence its own binary.
 rotorlab_add_test(test_trajectory_no_alloc
   SOURCES sample_alloc_test.cc
-  DEPS trajectory LABELS unit)
+  DEPS trajectory LIBS rotorlab_test_allocation_counter LABELS unit)

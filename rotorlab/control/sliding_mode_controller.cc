@@ -1,0 +1,138 @@
+#include "rotorlab/control/sliding_mode_controller.h"
+
+#include "rotorlab/control/laws/lqr_design.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rotorlab/core/rotation.h"
+
+namespace rotorlab {
+namespace {
+
+SlidingModeParams WithReaching(SlidingModeParams p, ReachingLaw reaching) {
+  p.reaching = reaching;
+  return p;
+}
+
+}  // namespace
+
+SlidingModeController::SlidingModeController(const SlidingModeParams& params,
+                                             const ControllerContext& context)
+    : params_(params),
+      context_(context),
+      reaching_{params.reaching, params.t_norm, params.alpha},
+      limits_{params.max_tilt_rad, params.min_vertical_accel_g, params.min_cos_tilt},
+      gains_{params.x, params.y, params.z, params.roll, params.pitch, params.yaw},
+      roll_filter_(params.command_filter_omega_radps, params.command_filter_zeta),
+      pitch_filter_(params.command_filter_omega_radps, params.command_filter_zeta) {
+  const QuadrotorParams& m = context_.model;
+  const Vec3& J = m.inertia_kgm2;
+  const double l = m.arm_length_m;
+  b_ = {1.0, 1.0, 1.0, l / J.x(), l / J.y(), 1.0 / J.z()};
+  coupling_ = Vec3((J.y() - J.z()) / J.x(), (J.z() - J.x()) / J.y(), (J.x() - J.y()) / J.z());
+  if (params_.surface_from_lqr) {
+    for (int i = 0; i < 3; ++i) {
+      gains_[i].lambda = laws::SlidingSlopeFromLqrWeight(b_[i], params_.lqr_q_position[i]);
+      gains_[i + 3].lambda = laws::SlidingSlopeFromLqrWeight(b_[i + 3], params_.lqr_q_attitude[i]);
+    }
+  }
+  DoReset();
+}
+
+SlidingModeController::SlidingModeController(const SlidingModeParams& params,
+                                             const ControllerContext& context, ReachingLaw reaching)
+    : SlidingModeController(WithReaching(params, reaching), context) {}
+
+void SlidingModeController::DoReset() {
+  roll_filter_.Reset();
+  pitch_filter_.Reset();
+  channels_.fill(laws::ChannelResult{});
+  setpoint_ = laws::AttitudeSetpoint{0.0, 0.0, context_.model.gravity_mps2};
+  exact_thrust_N_ = context_.model.hover_thrust_N();
+  roll_cmd_ = pitch_cmd_ = laws::FilteredCommand{};
+  has_setpoint_ = false;
+}
+
+std::unique_ptr<Controller> SlidingModeController::DoClone() const {
+  return std::make_unique<SlidingModeController>(*this);
+}
+
+void SlidingModeController::RunOuterLoop(const ControlInput& in) {
+  const StateEstimate& x = in.state;
+  const Vec3 e = in.ref.p_W - x.p_W;
+  const Vec3 e_dot = in.ref.v_W - x.v_W;
+  Vec3 u;
+  for (int i = 0; i < 3; ++i) {
+    channels_[i] =
+        laws::ComputeSlidingChannel(reaching_, gains_[i], laws::ChannelModel{b_[i], 0.0}, e[i],
+                                    e_dot[i], in.ref.a_W[i], in.dhat.translational[i]);
+    u[i] = channels_[i].u;
+  }
+  const double yaw = x.euler.z();
+  const double g = context_.model.gravity_mps2;
+  if (params_.exact_inverse_mapping) {
+    const laws::ThrustAndAttitude m =
+        laws::MapExactInverse(u, yaw, context_.model.mass_kg, g, limits_);
+    setpoint_ = {m.phi_d, m.theta_d, std::max(u.z() + g, limits_.min_vertical_accel_g * g)};
+    exact_thrust_N_ = m.thrust_N;
+  } else {
+    setpoint_ = laws::MapTanh(u, yaw, g, limits_);
+  }
+  has_setpoint_ = true;
+}
+
+Command SlidingModeController::DoCompute(const ControlInput& in) {
+  // §5 order: the outer law and the mapping first on an outer tick, then the inner loop.
+  if (in.outer_tick || !has_setpoint_) RunOuterLoop(in);
+
+  const StateEstimate& x = in.state;
+  const double h = context_.inner_dt_s;
+  roll_cmd_ = roll_filter_.Step(setpoint_.phi_d, h);
+  pitch_cmd_ = pitch_filter_.Step(setpoint_.theta_d, h);
+
+  const Vec3 eta_dot = EulerRateMatrix(x.euler) * x.w_B;
+  const Vec3 f(coupling_.x() * eta_dot.y() * eta_dot.z(), coupling_.y() * eta_dot.x() * eta_dot.z(),
+               coupling_.z() * eta_dot.x() * eta_dot.y());
+  const Vec3 r(roll_cmd_.x, pitch_cmd_.x, in.ref.yaw);
+  const Vec3 r_dot(roll_cmd_.x_dot, pitch_cmd_.x_dot, in.ref.yaw_rate);
+  const Vec3 r_ddot(roll_cmd_.x_ddot, pitch_cmd_.x_ddot, in.ref.yaw_acc);
+  Vec3 e = r - x.euler;
+  e.z() = WrapAngle(e.z());
+  const Vec3 e_dot = r_dot - eta_dot;
+
+  Vec3 u;
+  for (int i = 0; i < 3; ++i) {
+    const int c = i + 3;
+    channels_[c] =
+        laws::ComputeSlidingChannel(reaching_, gains_[c], laws::ChannelModel{b_[c], f[i]}, e[i],
+                                    e_dot[i], r_ddot[i], in.dhat.rotational[i]);
+    u[i] = channels_[c].u;
+  }
+
+  const QuadrotorParams& model = context_.model;
+  Command cmd;
+  cmd.thrust_N = params_.exact_inverse_mapping
+                     ? exact_thrust_N_
+                     : laws::TiltCompensatedThrust(model.mass_kg, setpoint_.vertical_accel,
+                                                   x.euler.x(), x.euler.y(), limits_.min_cos_tilt);
+  const double l = model.arm_length_m;
+  cmd.tau_B = Vec3(l * u.x(), l * u.y(), u.z());
+  return cmd;
+}
+
+std::unique_ptr<SlidingModeController> MakeSlidingModeController(const SlidingModeParams& params,
+                                                                 const ControllerContext& context) {
+  switch (params.reaching) {
+    case ReachingLaw::kFuzzy2D:
+      return std::make_unique<FuzzySlidingModeController>(params, context);
+    case ReachingLaw::kSignedDistance:
+      return std::make_unique<DlsdfSlidingModeController>(params, context);
+    case ReachingLaw::kSign:
+    case ReachingLaw::kSaturation:
+      break;
+  }
+  return std::make_unique<SlidingModeController>(params, context);
+}
+
+}  // namespace rotorlab

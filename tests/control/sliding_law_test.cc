@@ -1,0 +1,236 @@
+// Per-channel sliding-mode law, reaching terms and phase-plane geometry (spec §7.1–§7.5, §17.2
+// T-C1, T-C4).
+#include "rotorlab/control/laws/sliding_law.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rotorlab/control/laws/phase_plane.h"
+
+namespace rotorlab::laws {
+namespace {
+
+constexpr ReachingLaw kAllLaws[] = {ReachingLaw::kSign, ReachingLaw::kSaturation,
+                                    ReachingLaw::kFuzzy2D, ReachingLaw::kSignedDistance};
+
+SlidingChannelGains Gains(double lambda, double rho, double k, double phi_s, double beta_r) {
+  return SlidingChannelGains{lambda, rho, k, phi_s, beta_r};
+}
+
+// ---- T-C1: ideal double integrator ÿ = u under the exact law with Ψ = sign(s) ----
+
+struct ReachingCase {
+  double y0, y_dot0;
+};
+
+class IdealDoubleIntegrator : public ::testing::TestWithParam<ReachingCase> {};
+
+TEST_P(IdealDoubleIntegrator, ReachingLawHoldsAndReachingTimeMatchesClosedForm) {
+  const SlidingChannelGains g = Gains(1.5, 2.0, 1.0, 0.3, 0.2);
+  const ReachingOptions opt{ReachingLaw::kSign};
+  const ChannelModel model{1.0, 0.0};
+  // Reference r = A sin(Ω t), so the feed-forward r̈ is exercised.
+  const double A = 0.5, W = 2.0;
+  auto r = [&](double t) { return A * std::sin(W * t); };
+  auto r_dot = [&](double t) { return A * W * std::cos(W * t); };
+  auto r_ddot = [&](double t) { return -A * W * W * std::sin(W * t); };
+
+  const double dt = 1e-5;
+  double y = GetParam().y0, y_dot = GetParam().y_dot0;
+  const double s0 = SlidingSurface(r(0) - y, r_dot(0) - y_dot, g.lambda);
+  ASSERT_GT(std::abs(s0), 0.5);
+  const double t_r = std::log(1.0 + g.rho * std::abs(s0) / g.k) / g.rho;
+
+  double t_reach = -1.0, e_reach = 0.0;
+  double max_rate_error = 0.0;
+  double max_s_after = 0.0;
+  const int steps = static_cast<int>(std::lround(4.0 / dt));
+  for (int n = 0; n < steps; ++n) {
+    const double t = n * dt;
+    const ChannelResult c =
+        ComputeSlidingChannel(opt, g, model, r(t) - y, r_dot(t) - y_dot, r_ddot(t), 0.0);
+    // Exact integration of ÿ = u with u held over the step (zero-order hold).
+    y += y_dot * dt + 0.5 * c.u * dt * dt;
+    y_dot += c.u * dt;
+    const double t1 = t + dt;
+    const double s1 = SlidingSurface(r(t1) - y, r_dot(t1) - y_dot, g.lambda);
+    if (t_reach < 0.0) {
+      // ṡ = −ρ s − k sign(s), up to the O(dt) hold error.
+      const double rate = (s1 - c.s) / dt;
+      max_rate_error = std::max(max_rate_error, std::abs(rate - (-g.rho * c.s - g.k * c.psi)));
+      if (s1 * c.s <= 0.0) {
+        t_reach = t + dt * c.s / (c.s - s1);  // linear interpolation
+        e_reach = r(t1) - y;
+      }
+    } else {
+      max_s_after = std::max(max_s_after, std::abs(s1));
+    }
+  }
+  ASSERT_GT(t_reach, 0.0) << "never reached s = 0";
+  EXPECT_LT(max_rate_error, 1e-3);
+  EXPECT_NEAR(t_reach, t_r, 0.01 * t_r);
+  // Once on the surface it stays there (chattering of order k dt).
+  EXPECT_LT(max_s_after, 10.0 * g.k * dt);
+  // ... and e = r − y decays as e^{−λ t} on it.
+  const double t_end = steps * dt;
+  EXPECT_NEAR(r(t_end) - y, e_reach * std::exp(-g.lambda * (t_end - t_reach)),
+              0.01 * std::abs(e_reach) + 1e-4);
+}
+
+INSTANTIATE_TEST_SUITE_P(InitialConditions, IdealDoubleIntegrator,
+                         ::testing::Values(ReachingCase{2.0, 0.0}, ReachingCase{-1.0, -1.5},
+                                           ReachingCase{0.0, 3.0}));
+
+// ---- the law itself ----
+
+TEST(SlidingLaw, ClosesTheChannelToTheReachingDynamics) {
+  // With ÿ = f + b u + d and d̂ = d, ṡ = r̈ − ÿ + λė = −ρ s − k Ψ exactly, for every reaching law.
+  const SlidingChannelGains g = Gains(10.0, 10.0, 3.0, 0.3, 0.2);
+  const ChannelModel model{3.834, -0.7};
+  const double d = 1.3;
+  for (ReachingLaw law : kAllLaws) {
+    for (double e : {-0.3, -0.01, 0.0, 0.02, 0.5}) {
+      for (double e_dot : {-2.0, -0.05, 0.0, 0.1, 1.0}) {
+        const double r_ddot = 0.4;
+        const ChannelResult c =
+            ComputeSlidingChannel(ReachingOptions{law}, g, model, e, e_dot, r_ddot, d);
+        const double y_ddot = model.f + model.b * c.u + d;
+        const double s_dot = r_ddot - y_ddot + g.lambda * e_dot;
+        EXPECT_NEAR(s_dot, -g.rho * c.s - g.k * c.psi, 1e-12);
+        EXPECT_EQ(c.s, e_dot + g.lambda * e);
+      }
+    }
+  }
+}
+
+TEST(SlidingLaw, SignOfZeroIsZero) {
+  EXPECT_EQ(SignReaching(0.0), 0.0);
+  EXPECT_EQ(SignReaching(-0.0), 0.0);
+  EXPECT_EQ(SignReaching(1e-300), 1.0);
+  EXPECT_EQ(SignReaching(-1e-300), -1.0);
+  // At the origin of the phase plane every reaching term is zero, so hover needs no switching.
+  const SlidingChannelGains g = Gains(0.8, 1.0, 0.5, 0.3, 0.2);
+  for (ReachingLaw law : kAllLaws) EXPECT_EQ(ReachingTerm(ReachingOptions{law}, 0.0, 0.0, g), 0.0);
+}
+
+TEST(SlidingLaw, ReachingTermsStayInUnitRangeAndHaveTheSignOfTheirInput) {
+  const SlidingChannelGains g = Gains(4.0, 6.0, 1.0, 0.3, 0.2);
+  for (ReachingLaw law : kAllLaws) {
+    for (int i = -40; i <= 40; ++i) {
+      for (int j = -40; j <= 40; ++j) {
+        const double e = 0.05 * i * std::abs(i), e_dot = 0.1 * j * std::abs(j);
+        const double psi = ReachingTerm(ReachingOptions{law}, e, e_dot, g);
+        ASSERT_LE(std::abs(psi), 1.0 + 1e-15);
+        // Odd: the reaching term of −Q is minus that of Q.
+        ASSERT_NEAR(ReachingTerm(ReachingOptions{law}, -e, -e_dot, g), -psi, 1e-12);
+      }
+    }
+  }
+  // Far from the sliding line each term is saturated in the direction of s (β_r = 0: no L_o term).
+  const SlidingChannelGains g0 = Gains(4.0, 6.0, 1.0, 0.3, 0.0);
+  for (ReachingLaw law : kAllLaws) {
+    EXPECT_NEAR(ReachingTerm(ReachingOptions{law}, 1.0, 2.0, g0), 1.0, 1e-12);
+    EXPECT_NEAR(ReachingTerm(ReachingOptions{law}, -1.0, -2.0, g0), -1.0, 1e-12);
+  }
+}
+
+TEST(SlidingLaw, SaturationIsLinearInsideTheBoundaryLayer) {
+  EXPECT_DOUBLE_EQ(SaturationReaching(0.15, 0.3), 0.5);
+  EXPECT_DOUBLE_EQ(SaturationReaching(-0.3, 0.3), -1.0);
+  EXPECT_DOUBLE_EQ(SaturationReaching(7.0, 0.3), 1.0);
+  EXPECT_DOUBLE_EQ(SaturationReaching(-7.0, 0.3), -1.0);
+}
+
+TEST(SlidingLaw, NormalisationMatchesSpecGains) {
+  // ξ_sn = 0.6 s/φ_s and ξ_o = 0.6 β (e − λė)/φ_s before clipping, β = β_r/λ.
+  const SlidingChannelGains g = Gains(0.8, 1.0, 0.5, 0.3, 0.2);
+  const double e = 0.03, e_dot = -0.01;
+  const NormalizedDistances xi = NormalizeDistances(e, e_dot, g);
+  EXPECT_NEAR(xi.xi_sn, 0.6 * (e_dot + g.lambda * e) / g.phi_s, 1e-15);
+  EXPECT_NEAR(xi.xi_o, 0.6 * (g.beta_r / g.lambda) * (e - g.lambda * e_dot) / g.phi_s, 1e-15);
+  const NormalizedDistances big = NormalizeDistances(100.0, -300.0, g);
+  EXPECT_EQ(big.xi_sn, -0.6);
+  EXPECT_EQ(big.xi_o, 0.6);
+}
+
+TEST(SlidingLaw, FuzzyTermsAreSatLikeInTheSmallRegion) {
+  // Where |ξ_sn + ξ_o| ≤ 0.2, FLC2 (product) = FLC1 = ξ_sn + ξ_o, so Ψ = (ξ_sn + ξ_o)/0.6 = σ/φ_s
+  // with σ = s + β(e − λė): a saturation law on the rotated line; with β_r = 0 exactly sat(s/φ_s).
+  for (double beta_r : {0.0, 0.2}) {
+    const SlidingChannelGains g = Gains(10.0, 10.0, 3.0, 0.3, beta_r);
+    for (int i = -5; i <= 5; ++i) {
+      for (int j = -5; j <= 5; ++j) {
+        const double e = 0.001 * i, e_dot = 0.006 * j;
+        const NormalizedDistances xi = NormalizeDistances(e, e_dot, g);
+        if (std::abs(xi.xi_sn + xi.xi_o) > 0.2) continue;
+        const double sigma =
+            SlidingSurface(e, e_dot, g.lambda) + (beta_r / g.lambda) * (e - g.lambda * e_dot);
+        // (The exact identity is a property of product inference, §7.3.)
+        EXPECT_NEAR(ReachingTerm(ReachingOptions{ReachingLaw::kFuzzy2D}, e, e_dot, g),
+                    sigma / g.phi_s, 1e-12);
+        EXPECT_NEAR(ReachingTerm(ReachingOptions{ReachingLaw::kSignedDistance}, e, e_dot, g),
+                    sigma / g.phi_s, 1e-12);
+        if (beta_r == 0.0) {
+          EXPECT_NEAR(ReachingTerm(ReachingOptions{ReachingLaw::kFuzzy2D}, e, e_dot, g),
+                      ReachingTerm(ReachingOptions{ReachingLaw::kSaturation}, e, e_dot, g), 1e-12);
+        }
+      }
+    }
+  }
+}
+
+TEST(SlidingLaw, LinearisedSdfGainsMatchSpecTable) {
+  // §7.5: inside the boundary layer u = r̈ + K_d ė + K_p e with
+  // K_d = λ + ρ + k/φ_s − kβλ/φ_s, K_p = λρ + λk/φ_s + kβ/φ_s (roll: 28, 200.2; x: 3.13, 2.55).
+  struct Row {
+    SlidingChannelGains g;
+    double kd, kp;
+  };
+  const Row rows[] = {{Gains(10, 10, 3, 0.3, 0.2), 28.0, 200.2},
+                      {Gains(4, 6, 1, 0.3, 0.2), 12.6667, 37.5},
+                      {Gains(0.8, 1, 0.5, 0.3, 0.2), 3.1333, 2.55},
+                      {Gains(1, 1.5, 0.5, 0.3, 0.2), 3.8333, 3.5}};
+  for (const Row& row : rows) {
+    const ReachingOptions opt{ReachingLaw::kSignedDistance};
+    const ChannelModel unit{1.0, 0.0};
+    const double h = 1e-4;
+    const double u0 = ComputeSlidingChannel(opt, row.g, unit, 0, 0, 0, 0).u;
+    const double kp = (ComputeSlidingChannel(opt, row.g, unit, h, 0, 0, 0).u - u0) / h;
+    const double kd = (ComputeSlidingChannel(opt, row.g, unit, 0, h, 0, 0).u - u0) / h;
+    EXPECT_NEAR(kd, row.kd, 1e-3);
+    EXPECT_NEAR(kp, row.kp, 1e-3);
+  }
+}
+
+// ---- T-C4: vectorial distances ----
+
+TEST(PhasePlane, DistancesAreARotationOfTheErrorPoint) {
+  for (double lambda : {0.3, 0.8, 1.0, 4.0, 10.0}) {
+    for (int i = -6; i <= 6; ++i) {
+      for (int j = -6; j <= 6; ++j) {
+        const double e = 0.37 * i, e_dot = -0.91 * j + 0.05;
+        const VectorialDistances d = CalcVectorialDistances(e, e_dot, lambda);
+        const double n2 = e * e + e_dot * e_dot;
+        EXPECT_NEAR(d.l_sn * d.l_sn + d.l_o * d.l_o, n2, 1e-12 * (1.0 + n2));
+        EXPECT_NEAR(d.l_sn, SlidingSurface(e, e_dot, lambda) / std::sqrt(1 + lambda * lambda),
+                    1e-14 * (1.0 + std::sqrt(n2)));
+      }
+    }
+  }
+}
+
+TEST(PhasePlane, AlongLineCoordinateHasTheSignOfTheErrorOnTheSlidingLine) {
+  for (double lambda : {0.5, 1.0, 10.0}) {
+    for (double e : {-3.0, -0.2, -1e-6, 1e-6, 0.4, 2.5}) {
+      const double e_dot = -lambda * e;  // s = 0
+      const VectorialDistances d = CalcVectorialDistances(e, e_dot, lambda);
+      EXPECT_NEAR(d.l_sn, 0.0, 1e-15);
+      EXPECT_EQ(std::signbit(d.l_o), std::signbit(e));
+      EXPECT_NEAR(d.l_o, e * std::sqrt(1 + lambda * lambda), 1e-12 * std::abs(e));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rotorlab::laws

@@ -1,0 +1,3 @@
+add_library(rotorlab_test_allocation_counter STATIC allocation_counter.cc)
+target_include_directories(rotorlab_test_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+rotorlab_target_defaults(rotorlab_test_allocation_counter)
