@@ -10,6 +10,7 @@ rotorlab_add_module(control
           sliding_mode_params.cc
           super_twisting_controller.cc
           super_twisting_params.cc
+          laws/attitude_errors.cc
           laws/command_filter.cc
           laws/linear_analysis.cc
           laws/lqr_design.cc

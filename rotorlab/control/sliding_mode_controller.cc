@@ -1,5 +1,6 @@
 #include "rotorlab/control/sliding_mode_controller.h"
 
+#include "rotorlab/control/laws/attitude_errors.h"
 #include "rotorlab/control/laws/lqr_design.h"
 
 #include <algorithm>
@@ -91,15 +92,12 @@ Command SlidingModeController::DoCompute(const ControlInput& in) {
   roll_cmd_ = roll_filter_.Step(setpoint_.phi_d, h);
   pitch_cmd_ = pitch_filter_.Step(setpoint_.theta_d, h);
 
-  const Vec3 eta_dot = EulerRateMatrix(x.euler) * x.w_B;
-  const Vec3 f(coupling_.x() * eta_dot.y() * eta_dot.z(), coupling_.y() * eta_dot.x() * eta_dot.z(),
-               coupling_.z() * eta_dot.x() * eta_dot.y());
-  const Vec3 r(roll_cmd_.x, pitch_cmd_.x, in.ref.yaw);
-  const Vec3 r_dot(roll_cmd_.x_dot, pitch_cmd_.x_dot, in.ref.yaw_rate);
-  const Vec3 r_ddot(roll_cmd_.x_ddot, pitch_cmd_.x_ddot, in.ref.yaw_acc);
-  Vec3 e = r - x.euler;
-  e.z() = WrapAngle(e.z());
-  const Vec3 e_dot = r_dot - eta_dot;
+  const laws::AttitudeChannelErrors err =
+      laws::CalcAttitudeChannelErrors(x.euler, x.w_B, roll_cmd_, pitch_cmd_, in.ref, coupling_);
+  const Vec3& f = err.f;
+  const Vec3& e = err.e;
+  const Vec3& e_dot = err.e_dot;
+  const Vec3& r_ddot = err.r_ddot;
 
   Vec3 u;
   for (int i = 0; i < 3; ++i) {
