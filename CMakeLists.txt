@@ -26,6 +26,8 @@ if(ROTORLAB_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # Every test executable labelled `unit` (rotorlab_add_test adds itself).
+  add_custom_target(rotorlab_unit_tests)
 endif()
 
 # Dependency order (architecture.md): core <- dynamics, trajectory, disturbance <- control <- sim <- edge.

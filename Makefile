@@ -25,7 +25,7 @@ test: build
 
 test-asan: setup
 	@cmake --preset asan-ubsan >/dev/null
-	@cmake --build build-asan -j $(JOBS)
+	@cmake --build build-asan -j $(JOBS) --target rotorlab_unit_tests
 	@ctest --preset asan-ubsan -j $(JOBS)
 
 format:
