@@ -3,22 +3,12 @@
 #include <fmt/format.h>
 
 namespace rotorlab {
-namespace {
-
-void CheckGainVector(ValidationIssues& out, std::string_view key, const Vec3& v, double hi) {
-  for (int i = 0; i < 3; ++i) {
-    CheckInterval(out, fmt::format("{}[{}]", key, i), v[i], {0.0, hi, true, false});
-  }
-}
-
-}  // namespace
-
 ValidationIssues PdParams::Validate() const {
   ValidationIssues out;
-  CheckGainVector(out, "position_kp", position_kp, 1e4);
-  CheckGainVector(out, "position_kd", position_kd, 1e4);
-  CheckGainVector(out, "attitude_kp", attitude_kp, 1e6);
-  CheckGainVector(out, "attitude_kd", attitude_kd, 1e4);
+  CheckEachInterval(out, "position_kp", position_kp, {0.0, 1e4, true, false});
+  CheckEachInterval(out, "position_kd", position_kd, {0.0, 1e4, true, false});
+  CheckEachInterval(out, "attitude_kp", attitude_kp, {0.0, 1e6, true, false});
+  CheckEachInterval(out, "attitude_kd", attitude_kd, {0.0, 1e4, true, false});
   CheckInterval(out, "max_tilt_rad", max_tilt_rad, {0.0, 1.3, true, false});
   return out;
 }

@@ -9,25 +9,17 @@
 #include "rotorlab/core/rotation.h"
 
 namespace rotorlab {
-namespace {
-
-void CheckWeights(ValidationIssues& out, std::string_view key, const Vec3& v, Interval range) {
-  for (int i = 0; i < 3; ++i) CheckInterval(out, fmt::format("{}[{}]", key, i), v[i], range);
-}
-
-}  // namespace
-
 // Defined here rather than in a file of its own: LqrParams belongs to this controller.
 ValidationIssues LqrParams::Validate() const {
   ValidationIssues out;
   // A zero weight on a position or angle leaves that mode unobservable in the cost on the
   // imaginary axis (a double integrator), so the CARE has no stabilising solution.
-  CheckWeights(out, "position_q", position_q, {0.0, 1e6, true, false});
-  CheckWeights(out, "position_qd", position_qd, {0.0, 1e6, false, false});
-  CheckWeights(out, "position_r", position_r, {0.0, 1e6, true, false});
-  CheckWeights(out, "attitude_q", attitude_q, {0.0, 1e9, true, false});
-  CheckWeights(out, "attitude_qd", attitude_qd, {0.0, 1e9, false, false});
-  CheckWeights(out, "attitude_r", attitude_r, {0.0, 1e6, true, false});
+  CheckEachInterval(out, "position_q", position_q, {0.0, 1e6, true, false});
+  CheckEachInterval(out, "position_qd", position_qd, {0.0, 1e6, false, false});
+  CheckEachInterval(out, "position_r", position_r, {0.0, 1e6, true, false});
+  CheckEachInterval(out, "attitude_q", attitude_q, {0.0, 1e9, true, false});
+  CheckEachInterval(out, "attitude_qd", attitude_qd, {0.0, 1e9, false, false});
+  CheckEachInterval(out, "attitude_r", attitude_r, {0.0, 1e6, true, false});
   CheckInterval(out, "max_tilt_rad", max_tilt_rad, {0.0, 1.3, true, false});
   CheckInterval(out, "min_vertical_accel_g", min_vertical_accel_g, {0.0, 1.0, true, false});
   CheckInterval(out, "min_cos_tilt", min_cos_tilt, {0.0, 1.0, true, false});

@@ -5,20 +5,12 @@
 #include <string_view>
 
 namespace rotorlab {
-namespace {
-
-void CheckEach(ValidationIssues& out, std::string_view key, const Vec3& v, Interval range) {
-  for (int i = 0; i < 3; ++i) CheckInterval(out, fmt::format("{}[{}]", key, i), v[i], range);
-}
-
-}  // namespace
-
 ValidationIssues SuperTwistingParams::Validate() const {
   ValidationIssues out;
-  CheckEach(out, "position_lambda", position_lambda, {0.0, 1e3, true, false});
-  CheckEach(out, "position_lipschitz", position_lipschitz, {0.0, 1e4});
-  CheckEach(out, "attitude_lambda", attitude_lambda, {0.0, 1e3, true, false});
-  CheckEach(out, "attitude_lipschitz", attitude_lipschitz, {0.0, 1e6});
+  CheckEachInterval(out, "position_lambda", position_lambda, {0.0, 1e3, true, false});
+  CheckEachInterval(out, "position_lipschitz", position_lipschitz, {0.0, 1e4});
+  CheckEachInterval(out, "attitude_lambda", attitude_lambda, {0.0, 1e3, true, false});
+  CheckEachInterval(out, "attitude_lipschitz", attitude_lipschitz, {0.0, 1e6});
   CheckInterval(out, "max_tilt_rad", max_tilt_rad, {0.0, 1.3, true, false});
   CheckInterval(out, "min_vertical_accel_g", min_vertical_accel_g, {0.0, 1.0, true, false});
   CheckInterval(out, "min_cos_tilt", min_cos_tilt, {0.0, 1.0, true, false});

@@ -55,4 +55,29 @@ bool CheckNonNegative(ValidationIssues& out, std::string_view key, double value)
   return CheckInterval(out, key, value, {0.0, kInf, false, true});
 }
 
+namespace {
+
+template <class Check>
+bool CheckEach(ValidationIssues& out, std::string_view key, const Vec3& v, Check check) {
+  bool ok = true;
+  for (int i = 0; i < 3; ++i) ok &= check(out, fmt::format("{}[{}]", key, i), v[i]);
+  return ok;
+}
+
+}  // namespace
+
+bool CheckEachInterval(ValidationIssues& out, std::string_view key, const Vec3& v, Interval range) {
+  return CheckEach(out, key, v, [range](ValidationIssues& o, std::string_view k, double x) {
+    return CheckInterval(o, k, x, range);
+  });
+}
+
+bool CheckEachFinite(ValidationIssues& out, std::string_view key, const Vec3& v) {
+  return CheckEach(out, key, v, CheckFinite);
+}
+
+bool CheckEachNonNegative(ValidationIssues& out, std::string_view key, const Vec3& v) {
+  return CheckEach(out, key, v, CheckNonNegative);
+}
+
 }  // namespace rotorlab

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "rotorlab/core/types.h"
+
 namespace rotorlab {
 
 struct ValidationIssue {
@@ -35,6 +37,12 @@ bool CheckInterval(ValidationIssues& out, std::string_view key, double value, In
 bool CheckPositive(ValidationIssues& out, std::string_view key, double value);     // (0, inf)
 bool CheckNonNegative(ValidationIssues& out, std::string_view key, double value);  // [0, inf)
 bool CheckFinite(ValidationIssues& out, std::string_view key, double value);
+
+// The same checks on each entry of a vector, keyed "key[0]", "key[1]", "key[2]" as the config
+// layer spells vector entries. Each returns true when every entry passed.
+bool CheckEachInterval(ValidationIssues& out, std::string_view key, const Vec3& v, Interval range);
+bool CheckEachFinite(ValidationIssues& out, std::string_view key, const Vec3& v);
+bool CheckEachNonNegative(ValidationIssues& out, std::string_view key, const Vec3& v);
 
 // Text of an interval, e.g. "(0, 1]" or "[0, inf)".
 std::string FormatInterval(Interval range);

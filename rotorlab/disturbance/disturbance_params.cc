@@ -11,15 +11,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Every entry of `v` finite; keys "name[0]".."name[2]".
-void CheckFiniteVec3(ValidationIssues& out, std::string_view name, const Vec3& v) {
-  for (int i = 0; i < 3; ++i) CheckFinite(out, fmt::format("{}[{}]", name, i), v[i]);
-}
-
-void CheckNonNegativeVec3(ValidationIssues& out, std::string_view name, const Vec3& v) {
-  for (int i = 0; i < 3; ++i) CheckNonNegative(out, fmt::format("{}[{}]", name, i), v[i]);
-}
-
 // `value` finite and strictly after `after` (named `after_key` in the message).
 void CheckAfter(ValidationIssues& out, std::string_view key, double value,
                 std::string_view after_key, double after) {
@@ -65,7 +56,7 @@ std::string_view KindNameOf(const AccelBiasStepParams&) {
 ValidationIssues PaperRandomParams::Validate() const {
   ValidationIssues out;
   CheckNonNegative(out, "start_s", start_s);
-  CheckFiniteVec3(out, "mean_mps2", mean_mps2);
+  CheckEachFinite(out, "mean_mps2", mean_mps2);
   CheckNonNegative(out, "sigma_mps2", sigma_mps2);
   CheckPositive(out, "hold_s", hold_s);
   CheckNonNegative(out, "filter_tau_s", filter_tau_s);
@@ -90,11 +81,11 @@ PaperRandomParams PaperRandomYaw() {
 ValidationIssues WindParams::Validate() const {
   ValidationIssues out;
   CheckNonNegative(out, "start_s", start_s);
-  CheckFiniteVec3(out, "mean_wind_mps", mean_wind_mps);
-  CheckNonNegativeVec3(out, "drag_coeff_Nspm", drag_coeff_Nspm);
+  CheckEachFinite(out, "mean_wind_mps", mean_wind_mps);
+  CheckEachNonNegative(out, "drag_coeff_Nspm", drag_coeff_Nspm);
   CheckFinite(out, "gust_amplitude_mps", gust_amplitude_mps);
   const size_t before = out.size();
-  CheckFiniteVec3(out, "gust_direction", gust_direction);
+  CheckEachFinite(out, "gust_direction", gust_direction);
   if (out.size() == before && gust_amplitude_mps != 0.0 && gust_direction.norm() == 0.0) {
     out.push_back({"gust_direction", "0, 0, 0", "must be non-zero when gust_amplitude_mps != 0"});
   }
@@ -118,8 +109,8 @@ ValidationIssues StepForceParams::Validate() const {
       CheckFinite(out, "end_s", *end_s);
     }
   }
-  CheckFiniteVec3(out, "force_N", force_N);
-  CheckFiniteVec3(out, "torque_Nm", torque_Nm);
+  CheckEachFinite(out, "force_N", force_N);
+  CheckEachFinite(out, "torque_Nm", torque_Nm);
   return out;
 }
 
@@ -167,7 +158,7 @@ ValidationIssues GpsOutageParams::Validate() const {
 ValidationIssues AccelBiasStepParams::Validate() const {
   ValidationIssues out;
   CheckNonNegative(out, "start_s", start_s);
-  CheckFiniteVec3(out, "bias_mps2", bias_mps2);
+  CheckEachFinite(out, "bias_mps2", bias_mps2);
   return out;
 }
 

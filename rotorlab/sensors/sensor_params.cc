@@ -5,28 +5,16 @@
 #include <string_view>
 
 namespace rotorlab {
-namespace {
-
-void CheckFiniteVec3(ValidationIssues& out, std::string_view name, const Vec3& v) {
-  for (int i = 0; i < 3; ++i) CheckFinite(out, fmt::format("{}[{}]", name, i), v[i]);
-}
-
-void CheckNonNegativeVec3(ValidationIssues& out, std::string_view name, const Vec3& v) {
-  for (int i = 0; i < 3; ++i) CheckNonNegative(out, fmt::format("{}[{}]", name, i), v[i]);
-}
-
-}  // namespace
-
 ValidationIssues SensorParams::Validate() const {
   ValidationIssues out;
   CheckNonNegative(out, "gyro_sigma_radps", gyro_sigma_radps);
-  CheckFiniteVec3(out, "gyro_bias_radps", gyro_bias_radps);
+  CheckEachFinite(out, "gyro_bias_radps", gyro_bias_radps);
   CheckNonNegative(out, "gyro_bias_walk_radps_per_sqrt_s", gyro_bias_walk_radps_per_sqrt_s);
   CheckNonNegative(out, "attitude_sigma_rad", attitude_sigma_rad);
   CheckNonNegative(out, "accel_sigma_mps2", accel_sigma_mps2);
-  CheckFiniteVec3(out, "accel_bias_mps2", accel_bias_mps2);
+  CheckEachFinite(out, "accel_bias_mps2", accel_bias_mps2);
   CheckNonNegative(out, "accel_bias_walk_mps2_per_sqrt_s", accel_bias_walk_mps2_per_sqrt_s);
-  CheckNonNegativeVec3(out, "gps_sigma_m", gps_sigma_m);
+  CheckEachNonNegative(out, "gps_sigma_m", gps_sigma_m);
   CheckInterval(out, "gps_latency_s", gps_latency_s, {0.0, kMaxGpsLatency_s});
   // Checked even while the LiDAR is off, so that switching it on never reveals a bad value.
   CheckNonNegative(out, "lidar_sigma_m", lidar_sigma_m);

@@ -8,22 +8,9 @@
 #include "rotorlab/trajectory/require_valid.h"
 
 namespace rotorlab {
-namespace {
-
-// Keys "name[0]", "name[1]", "name[2]" match the struct field, as the config layer spells them.
-bool CheckFiniteVec(ValidationIssues& out, std::string_view name, const Vec3& v) {
-  bool ok = true;
-  for (int i = 0; i < 3; ++i) {
-    ok &= CheckFinite(out, fmt::format("{}[{}]", name, i), v[i]);
-  }
-  return ok;
-}
-
-}  // namespace
-
 ValidationIssues HoverParams::Validate() const {
   ValidationIssues out;
-  CheckFiniteVec(out, "position_m", position_m);
+  CheckEachFinite(out, "position_m", position_m);
   CheckFinite(out, "yaw_rad", yaw_rad);
   CheckFinite(out, "yaw_step_rad", yaw_step_rad);
   CheckNonNegative(out, "yaw_step_time_s", yaw_step_time_s);
@@ -32,7 +19,7 @@ ValidationIssues HoverParams::Validate() const {
 
 ValidationIssues HelixParams::Validate() const {
   ValidationIssues out;
-  CheckFiniteVec(out, "center_m", center_m);
+  CheckEachFinite(out, "center_m", center_m);
   CheckPositive(out, "radius_m", radius_m);
   CheckPositive(out, "angular_rate_radps", angular_rate_radps);
   CheckFinite(out, "z0_m", z0_m);
@@ -43,7 +30,7 @@ ValidationIssues HelixParams::Validate() const {
 
 ValidationIssues CircleParams::Validate() const {
   ValidationIssues out;
-  CheckFiniteVec(out, "center_m", center_m);
+  CheckEachFinite(out, "center_m", center_m);
   CheckPositive(out, "radius_m", radius_m);
   CheckPositive(out, "angular_rate_radps", angular_rate_radps);
   CheckFinite(out, "height_m", height_m);
@@ -61,7 +48,7 @@ ValidationIssues DiamondParams::Validate() const {
 
 ValidationIssues LemniscateParams::Validate() const {
   ValidationIssues out;
-  CheckFiniteVec(out, "center_m", center_m);
+  CheckEachFinite(out, "center_m", center_m);
   CheckPositive(out, "amplitude_m", amplitude_m);
   CheckPositive(out, "angular_rate_radps", angular_rate_radps);
   CheckFinite(out, "height_m", height_m);
