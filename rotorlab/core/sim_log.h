@@ -1,7 +1,7 @@
 #pragma once
-// SimLog: the preallocated, column-major record of one run. Capacity is fixed before the run starts,
-// so appending a row never allocates. Columns are a closed enum with one table of names and units;
-// docs/log-format.md lists the same table (a test keeps them in step).
+// SimLog: the preallocated, column-major record of one run. Capacity is fixed before the run
+// starts, so appending a row never allocates. Columns are a closed enum with one table of names and
+// units; docs/log-format.md lists the same table (a test keeps them in step).
 
 #include <array>
 #include <cstddef>
@@ -13,16 +13,57 @@ namespace rotorlab {
 
 enum class LogColumn : int {
   kT,
-  kX, kY, kZ,
-  kVx, kVy, kVz,
-  kPhi, kTheta, kPsi,
-  kP, kQ, kR,
-  kXRef, kYRef, kZRef,
-  kVxRef, kVyRef, kVzRef,
+  kX,
+  kY,
+  kZ,
+  kVx,
+  kVy,
+  kVz,
+  kPhi,
+  kTheta,
+  kPsi,
+  kP,
+  kQ,
+  kR,
+  kXRef,
+  kYRef,
+  kZRef,
+  kVxRef,
+  kVyRef,
+  kVzRef,
+  kAxRef,
+  kAyRef,
+  kAzRef,
   kPsiRef,
-  kU1, kU2, kU3, kU4,
-  kOmega1, kOmega2, kOmega3, kOmega4,
-  kDx, kDy, kDz, kDPhi, kDTheta, kDPsi,
+  kU1,
+  kU2,
+  kU3,
+  kU4,
+  kOmega1,
+  kOmega2,
+  kOmega3,
+  kOmega4,
+  kDx,
+  kDy,
+  kDz,
+  kDPhi,
+  kDTheta,
+  kDPsi,
+  kDhatX,
+  kDhatY,
+  kDhatZ,
+  kDhatPhi,
+  kDhatTheta,
+  kDhatPsi,
+  kXHat,
+  kYHat,
+  kZHat,
+  kVxHat,
+  kVyHat,
+  kVzHat,
+  kGpsX,
+  kGpsY,
+  kGpsZ,
   kSaturated,
   kCount
 };
