@@ -1,6 +1,6 @@
 # S0 nominal (spec §15.1): the default helix with no disturbance.
-# The spec runs S0 with sensor noise on; sensor settings arrive with the sensors (a later issue),
-# until then this is the noise-free nominal run. Format: docs/scenario-format.md.
+# Sensor noise on (the defaults of spec §3), the controller's preset state source and observer.
+# Format: docs/scenario-format.md.
 name: s0-nominal
 description: "Helix, no disturbance (spec 15.1 S0)"
 seed: 1

@@ -1,12 +1,12 @@
 // `rotorlab simulate SCENARIO [--controller NAME] [--seed N] [--set key=value]... --out DIR`
 // Runs one scenario and writes DIR/log.csv, DIR/summary.json and DIR/scenario.yaml (the fully
 // resolved scenario, so the run can be repeated exactly).
+#include <fmt/format.h>
+
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "rotorlab/config/scenario_reader.h"
@@ -59,13 +59,21 @@ nlohmann::json SummaryJson(const ScenarioParams& s, const SimResult& r,
   j["real_time_factor"] = r.real_time_factor;
   j["inner_ticks"] = r.inner_ticks;
   j["saturated_ticks"] = r.saturated_ticks;
-  j["saturation_fraction"] =
-      r.inner_ticks > 0 ? static_cast<double>(r.saturated_ticks) / static_cast<double>(r.inner_ticks)
-                        : 0.0;
+  j["saturation_fraction"] = r.inner_ticks > 0 ? static_cast<double>(r.saturated_ticks) /
+                                                     static_cast<double>(r.inner_ticks)
+                                               : 0.0;
   j["controller_compute_time"] = {{"calls", r.controller_timing.calls},
                                   {"mean_us", r.controller_timing.mean_us},
                                   {"p99_us", r.controller_timing.p99_us},
                                   {"warmup_calls_excluded", ControllerTiming::kWarmupCalls}};
+  const ResolvedEstimation est = ResolveEstimation(s);
+  j["estimation"] = {{"state_source", std::string(StateSourceName(est.state_source))},
+                     {"observer", std::string(ObserverKindName(est.observer.kind))},
+                     {"plant_motor_lag", est.plant_motor_lag},
+                     {"motor_model", est.motor_model},
+                     {"paper_mode", s.paper_mode},
+                     {"paper_mode_applied", est.paper_mode_applied},
+                     {"noise_free_sensors", s.sensors.noise_free}};
   j["feasibility_warnings"] = feasibility.warnings;
   return j;
 }
@@ -95,9 +103,11 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand("simulate", "Run one scenario; write log.csv and summary.json");
   cmd->add_option("scenario", opt->scenario, "scenario YAML file")->required();
-  cmd->add_option("--controller", opt->controller, "controller name (see `rotorlab list controllers`)");
+  cmd->add_option("--controller", opt->controller,
+                  "controller name (see `rotorlab list controllers`)");
   cmd->add_option("--seed", opt->seed, "override the scenario's seed");
-  cmd->add_option("--set", opt->overrides, "override a scenario key: dotted.key=value (repeatable)");
+  cmd->add_option("--set", opt->overrides,
+                  "override a scenario key: dotted.key=value (repeatable)");
   cmd->add_option("--out", opt->out_dir, "output directory")->required();
   cmd->callback([opt, &exit_code] {
     ScenarioParams scenario;
@@ -109,8 +119,8 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
       return;
     }
     const auto trajectory = MakeTrajectory(scenario.trajectory);
-    const FeasibilityReport feasibility = CheckFeasibility(*trajectory, scenario.airframe,
-                                                           scenario.horizon_s);
+    const FeasibilityReport feasibility =
+        CheckFeasibility(*trajectory, scenario.airframe, scenario.horizon_s);
     for (const auto& w : feasibility.warnings) fmt::print(stderr, "warning: {}\n", w);
 
     auto controller = MakeScenarioController(scenario);
@@ -122,8 +132,8 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
       std::filesystem::create_directories(out);
       io::WriteLogCsv(log, out / "log.csv");
       io::WriteFileAtomic(out / "scenario.yaml", DumpScenarioYaml(scenario));
-      io::WriteJsonAtomic(out / "summary.json", SummaryJson(scenario, result, feasibility,
-                                                             opt->scenario));
+      io::WriteJsonAtomic(out / "summary.json",
+                          SummaryJson(scenario, result, feasibility, opt->scenario));
     } catch (const std::exception& e) {
       fmt::print(stderr, "rotorlab simulate: {}\n", e.what());
       exit_code = kExitFailure;

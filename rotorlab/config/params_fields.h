@@ -51,6 +51,26 @@ struct EnumNames<TurbulenceModel> {
   }};
 };
 
+template <>
+struct EnumNames<StateSource> {
+  static constexpr auto kValues = kStateSourceNames;
+};
+
+template <>
+struct EnumNames<ObserverChoice> {
+  static constexpr auto kValues = kObserverChoiceNames;
+};
+
+template <>
+struct EnumNames<AccelerationInput> {
+  static constexpr auto kValues = kAccelerationInputNames;
+};
+
+template <>
+struct EnumNames<EsoDiscretisation> {
+  static constexpr auto kValues = kEsoDiscretisationNames;
+};
+
 // ---- scenario sections ----
 // Every QuadrotorParams field except `name`, which is set by the preset.
 template <class V>
@@ -224,6 +244,20 @@ void VisitFields(V& v, SlidingChannelGains& p) {
 }
 
 template <class V>
+void VisitFields(V& v, SlidingAdaptationParams& p) {
+  v("enabled", p.enabled);
+  v("kappa", p.kappa);
+  v("k_min_position", p.k_min_position);
+  v("k_min_attitude", p.k_min_attitude);
+  v("gamma_lambda", p.gamma_lambda);
+  v("d_ref_position_mps2", p.d_ref_position_mps2);
+  v("d_ref_attitude_radps2", p.d_ref_attitude_radps2);
+  v("freeze_error_m", p.freeze_error_m);
+  v("freeze_before_s", p.freeze_before_s);
+  v("lambda_rate_limit", p.lambda_rate_limit);
+}
+
+template <class V>
 void VisitFields(V& v, SlidingModeParams& p) {
   v("x", p.x);
   v("y", p.y);
@@ -242,6 +276,7 @@ void VisitFields(V& v, SlidingModeParams& p) {
   v("surface_from_lqr", p.surface_from_lqr);
   v("lqr_q_position", p.lqr_q_position);
   v("lqr_q_attitude", p.lqr_q_attitude);
+  v("adaptation", p.adaptation);
 }
 
 template <class V>
@@ -304,6 +339,55 @@ void VisitFields(V& v, SuperTwistingParams& p) {
   v("command_filter_zeta", p.command_filter_zeta);
 }
 
+template <class V>
+void VisitFields(V& v, SensorParams& p) {
+  v("noise_free", p.noise_free);
+  v("gyro_sigma_radps", p.gyro_sigma_radps);
+  v("gyro_bias_radps", p.gyro_bias_radps);
+  v("gyro_bias_walk_radps_per_sqrt_s", p.gyro_bias_walk_radps_per_sqrt_s);
+  v("attitude_sigma_rad", p.attitude_sigma_rad);
+  v("accel_sigma_mps2", p.accel_sigma_mps2);
+  v("accel_bias_mps2", p.accel_bias_mps2);
+  v("accel_bias_walk_mps2_per_sqrt_s", p.accel_bias_walk_mps2_per_sqrt_s);
+  v("accel_averaging", p.accel_averaging);
+  v("gps_sigma_m", p.gps_sigma_m);
+  v("gps_latency_s", p.gps_latency_s);
+  v("lidar_enabled", p.lidar_enabled);
+  v("lidar_sigma_m", p.lidar_sigma_m);
+  v("lidar_hz", p.lidar_hz);
+}
+
+template <class V>
+void VisitFields(V& v, PositionEstimatorParams& p) {
+  v("input", p.input);
+  v("accel_sigma_mps2", p.accel_sigma_mps2);
+  v("accel_noise_scale", p.accel_noise_scale);
+  v("gps_sigma_m", p.gps_sigma_m);
+  v("altimeter_sigma_m", p.altimeter_sigma_m);
+  v("initial_velocity_sigma_mps", p.initial_velocity_sigma_mps);
+  v("estimate_accel_bias", p.estimate_accel_bias);
+  v("initial_accel_bias_sigma_mps2", p.initial_accel_bias_sigma_mps2);
+  v("accel_bias_walk_mps2_per_sqrt_s", p.accel_bias_walk_mps2_per_sqrt_s);
+}
+
+// The observer's kind (with "preset") and its settings in one YAML mapping.
+template <class V>
+void VisitFields(V& v, ScenarioObserverParams& p) {
+  v("kind", p.kind);
+  v("position_bandwidth_radps", p.settings.position_bandwidth_radps);
+  v("attitude_bandwidth_radps", p.settings.attitude_bandwidth_radps);
+  v("accel_filter_radps", p.settings.accel_filter_radps);
+  v("discretisation", p.settings.discretisation);
+}
+
+template <class V>
+void VisitFields(V& v, EstimationParams& p) {
+  v("state_source", p.state_source);
+  v("motor_model", p.motor_model);
+  v("position_estimator", p.position_estimator);
+  v("observer", p.observer);
+}
+
 // ---- the whole file, in the order DumpScenarioYaml writes it ----
 template <class V>
 void VisitFields(V& v, ScenarioParams& p) {
@@ -318,6 +402,9 @@ void VisitFields(V& v, ScenarioParams& p) {
   v("trajectory", p.trajectory);
   v("disturbances", p.disturbances);
   v("controller", p.controller);
+  v("sensors", p.sensors);
+  v("estimation", p.estimation);
+  v("paper_mode", p.paper_mode);
 }
 
 // Collects the keys of a struct, for "valid keys" messages.

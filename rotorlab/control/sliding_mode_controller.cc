@@ -1,11 +1,10 @@
 #include "rotorlab/control/sliding_mode_controller.h"
 
-#include "rotorlab/control/laws/attitude_errors.h"
-#include "rotorlab/control/laws/lqr_design.h"
-
 #include <algorithm>
 #include <cmath>
 
+#include "rotorlab/control/laws/attitude_errors.h"
+#include "rotorlab/control/laws/lqr_design.h"
 #include "rotorlab/core/rotation.h"
 
 namespace rotorlab {
@@ -38,6 +37,7 @@ SlidingModeController::SlidingModeController(const SlidingModeParams& params,
       gains_[i + 3].lambda = laws::SlidingSlopeFromLqrWeight(b_[i + 3], params_.lqr_q_attitude[i]);
     }
   }
+  base_gains_ = gains_;
   DoReset();
 }
 
@@ -46,6 +46,8 @@ SlidingModeController::SlidingModeController(const SlidingModeParams& params,
     : SlidingModeController(WithReaching(params, reaching), context) {}
 
 void SlidingModeController::DoReset() {
+  gains_ = base_gains_;
+  position_error_m_ = 0.0;
   roll_filter_.Reset();
   pitch_filter_.Reset();
   channels_.fill(laws::ChannelResult{});
@@ -53,6 +55,23 @@ void SlidingModeController::DoReset() {
   exact_thrust_N_ = context_.model.hover_thrust_N();
   roll_cmd_ = pitch_cmd_ = laws::FilteredCommand{};
   has_setpoint_ = false;
+}
+
+void SlidingModeController::AdaptChannel(int c, double t, double d_hat, double error_bound,
+                                         double dt) {
+  const SlidingAdaptationParams& a = params_.adaptation;
+  if (!a.enabled) return;
+  if (t < a.freeze_before_s || position_error_m_ > a.freeze_error_m) return;
+  const bool position = c < 3;
+  const SlidingChannelGains& base = base_gains_[c];
+  SlidingChannelGains& g = gains_[c];
+  const double k_min = position ? a.k_min_position : a.k_min_attitude;
+  g.k = std::clamp(k_min + a.kappa * error_bound, k_min, base.k);
+  const double d_ref = position ? a.d_ref_position_mps2 : a.d_ref_attitude_radps2;
+  const double lambda_target =
+      base.lambda * (1.0 + a.gamma_lambda * std::min(std::abs(d_hat) / d_ref, 1.0));
+  const double max_step = a.lambda_rate_limit * base.lambda * dt;
+  g.lambda += std::clamp(lambda_target - g.lambda, -max_step, max_step);
 }
 
 std::unique_ptr<Controller> SlidingModeController::DoClone() const {
@@ -63,8 +82,11 @@ void SlidingModeController::RunOuterLoop(const ControlInput& in) {
   const StateEstimate& x = in.state;
   const Vec3 e = in.ref.p_W - x.p_W;
   const Vec3 e_dot = in.ref.v_W - x.v_W;
+  position_error_m_ = e.norm();
   Vec3 u;
   for (int i = 0; i < 3; ++i) {
+    AdaptChannel(i, in.t, in.dhat.translational[i], in.dhat_error_bound.translational[i],
+                 context_.outer_dt_s);
     channels_[i] =
         laws::ComputeSlidingChannel(reaching_, gains_[i], laws::ChannelModel{b_[i], 0.0}, e[i],
                                     e_dot[i], in.ref.a_W[i], in.dhat.translational[i]);
@@ -102,6 +124,7 @@ Command SlidingModeController::DoCompute(const ControlInput& in) {
   Vec3 u;
   for (int i = 0; i < 3; ++i) {
     const int c = i + 3;
+    AdaptChannel(c, in.t, in.dhat.rotational[i], in.dhat_error_bound.rotational[i], h);
     channels_[c] =
         laws::ComputeSlidingChannel(reaching_, gains_[c], laws::ChannelModel{b_[c], f[i]}, e[i],
                                     e_dot[i], r_ddot[i], in.dhat.rotational[i]);

@@ -42,8 +42,10 @@ class SlidingModeController : public Controller {
   SlidingModeController(const SlidingModeParams& params, const ControllerContext& context);
 
   const SlidingModeParams& params() const { return params_; }
-  // The gains the laws use: the params' gains, λ replaced by the LQR slope when surface_from_lqr.
+  // The gains the laws use now: the params' gains, λ replaced by the LQR slope when
+  // surface_from_lqr, k and λ adapted when params.adaptation.enabled (§11.3).
   const SlidingChannelGains& gains(SlidingChannel c) const { return gains_[Index(c)]; }
+  const SlidingChannelGains& base_gains(SlidingChannel c) const { return base_gains_[Index(c)]; }
   // b_c of the channel model (1 for x, y, z; l/J_φ, l/J_θ, 1/J_ψ).
   double input_gain(SlidingChannel c) const { return b_[Index(c)]; }
   // The channel's values on its last evaluation (outer channels: last outer tick).
@@ -73,8 +75,12 @@ class SlidingModeController : public Controller {
   ControllerContext context_;
   laws::ReachingOptions reaching_;
   laws::TiltMappingLimits limits_;
-  // Per-channel gains used by the laws. Fixed after construction today; the §11.3 adaptation
-  // (k_c(t), λ_c(t)) is meant to update these before the laws run, which need no change for it.
+  // §11.3: moves k and λ of channel c toward their adapted values before its law runs.
+  void AdaptChannel(int c, double t, double d_hat, double error_bound, double dt);
+
+  // The channel gains before adaptation (λ from the LQR design when surface_from_lqr) and the
+  // gains the laws use: equal unless the §11.3 adaptation is on.
+  std::array<SlidingChannelGains, kSlidingChannelCount> base_gains_;
   std::array<SlidingChannelGains, kSlidingChannelCount> gains_;
   std::array<double, kSlidingChannelCount> b_;
   Vec3 coupling_;  // (a1, a2, a3)
@@ -86,6 +92,7 @@ class SlidingModeController : public Controller {
   double exact_thrust_N_ = 0.0;  // U1 of the exact-inverse mapping (outer rate)
   laws::FilteredCommand roll_cmd_, pitch_cmd_;
   bool has_setpoint_ = false;
+  double position_error_m_ = 0.0;  // ‖p_d − p̂‖ of the last outer tick (adaptation guard)
 };
 
 class FuzzySlidingModeController final : public SlidingModeController {

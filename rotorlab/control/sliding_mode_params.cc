@@ -32,6 +32,20 @@ ValidationIssues SlidingChannelGains::Validate() const {
   return out;
 }
 
+ValidationIssues SlidingAdaptationParams::Validate() const {
+  ValidationIssues out;
+  CheckInterval(out, "kappa", kappa, {0.0, 1e3});
+  CheckInterval(out, "k_min_position", k_min_position, {0.0, 1e4});
+  CheckInterval(out, "k_min_attitude", k_min_attitude, {0.0, 1e4});
+  CheckInterval(out, "gamma_lambda", gamma_lambda, {0.0, 10.0});
+  CheckInterval(out, "d_ref_position_mps2", d_ref_position_mps2, {0.0, 1e4, true, false});
+  CheckInterval(out, "d_ref_attitude_radps2", d_ref_attitude_radps2, {0.0, 1e6, true, false});
+  CheckInterval(out, "freeze_error_m", freeze_error_m, {0.0, 1e4, true, false});
+  CheckInterval(out, "freeze_before_s", freeze_before_s, {0.0, 1e6});
+  CheckInterval(out, "lambda_rate_limit", lambda_rate_limit, {0.0, 1e3, true, false});
+  return out;
+}
+
 ValidationIssues SlidingModeParams::Validate() const {
   ValidationIssues out;
   const std::pair<std::string_view, const SlidingChannelGains*> channels[] = {
@@ -49,6 +63,20 @@ ValidationIssues SlidingModeParams::Validate() const {
   CheckInterval(out, "command_filter_omega_radps", command_filter_omega_radps,
                 {0.0, 1e4, true, false});
   CheckInterval(out, "command_filter_zeta", command_filter_zeta, {0.0, 10.0, true, false});
+  AppendWithPrefix(out, "adaptation", adaptation.Validate());
+  if (adaptation.enabled) {
+    // k_min must not exceed k_max (the channel's k), or the clip would have no interval.
+    for (const auto& [key, gains] : channels) {
+      const bool position = key == "x" || key == "y" || key == "z";
+      const double k_min = position ? adaptation.k_min_position : adaptation.k_min_attitude;
+      if (gains->k < k_min) {
+        out.push_back(
+            {fmt::format("{}.k", key), FormatNumber(gains->k),
+             fmt::format("must be at least adaptation.{} = {} when the adaptation is on",
+                         position ? "k_min_position" : "k_min_attitude", FormatNumber(k_min))});
+      }
+    }
+  }
   if (surface_from_lqr) {
     for (int i = 0; i < 3; ++i) {
       CheckInterval(out, fmt::format("lqr_q_position[{}]", i), lqr_q_position[i],

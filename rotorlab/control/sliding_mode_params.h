@@ -36,6 +36,28 @@ struct SlidingChannelGains {
   ValidationIssues Validate() const;
 };
 
+// Observer-based adaptation of the switching gain and the sliding slope (spec §11.3), off by
+// default. On every evaluation of channel c with step dt (outer channels on outer ticks):
+//   k_c = clip(k_min + κ δ̂_c, k_min, k_c,max)        δ̂_c = ControlInput::dhat_error_bound
+//   λ_c → λ_c,0 [1 + γ_λ min(|d̂_c| / d_ref, 1)]       moved at most lambda_rate_limit·λ_c,0·dt
+// (q_c = 4 λ_c⁴ / b_c² is the equivalent LQR weight, §8). k_c,max and λ_c,0 are the channel's
+// gains (λ from the LQR design when surface_from_lqr). The recommended guards [U] hold the gains
+// where they are while t < freeze_before_s or ‖p_d − p̂‖ > freeze_error_m. Needs an observer: the
+// scenario rejects adaptation when none runs.
+struct SlidingAdaptationParams {
+  bool enabled = false;
+  double kappa = 1.0;                  // κ
+  double k_min_position = 0.1;         // m/s², x, y, z
+  double k_min_attitude = 0.5;         // rad/s², roll, pitch, yaw
+  double gamma_lambda = 0.5;           // γ_λ
+  double d_ref_position_mps2 = 1.0;    // d_ref of x, y, z
+  double d_ref_attitude_radps2 = 5.0;  // d_ref of roll, pitch, yaw
+  double freeze_error_m = 0.5;         // guard: frozen while ‖e_p‖ exceeds it
+  double freeze_before_s = 10.0;       // guard: frozen before t_settle
+  double lambda_rate_limit = 1.0;      // |λ̇_c| ≤ lambda_rate_limit · λ_c,0 per second
+  ValidationIssues Validate() const;
+};
+
 struct SlidingModeParams {
   ReachingLaw reaching = ReachingLaw::kSignedDistance;
   SlidingChannelGains x{0.8, 1.0, 0.5, 0.3, 0.2};
@@ -56,6 +78,7 @@ struct SlidingModeParams {
   bool surface_from_lqr = false;
   Vec3 lqr_q_position{1.6384, 1.6384, 4.0};    // q_x, q_y, q_z (b = 1): 4 lambda^4 exactly
   Vec3 lqr_q_attitude{2720.7, 2720.7, 14.75};  // q11, q33, q55 (b = l/J_φ, l/J_θ, 1/J_ψ)
+  SlidingAdaptationParams adaptation;          // §11.3, off by default
   ValidationIssues Validate() const;
 };
 

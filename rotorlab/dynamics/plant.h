@@ -6,8 +6,9 @@
 //   v' = (1/m_true) [ R(eta) e3 U1 + F_ext ] - g e3,         m_true = m + added_mass
 //   eta' = W(eta) w
 //   J w' = tau - w x (J w) - w x (J_r Omega_r e3) - J_r Omega_r' e3 + tau_ext
-//   tau = (l U2, l U3, U4),  Omega_r = Omega1 - Omega2 + Omega3 - Omega4,  U from eta_i K_t Omega_i^2
-//   Omega_i' = (Omega_cmd,i - Omega_i)/tau_m  with motor lag, else 0 (the sim sets Omega = Omega_cmd).
+//   tau = (l U2, l U3, U4),  Omega_r = Omega1 - Omega2 + Omega3 - Omega4,  U from eta_i K_t
+//   Omega_i^2 Omega_i' = (Omega_cmd,i - Omega_i)/tau_m  with motor lag, else 0 (the sim sets Omega
+//   = Omega_cmd).
 // Design model ("paper plant", spec §2.4): small angles (eta' = w), J_r = 0,
 //   phi'' = a1 q r + b_phi U2 + tau_ext,x/J_phi   etc., with w read as the Euler rates.
 //
@@ -24,7 +25,7 @@ enum class PlantModel { kFull, kDesign };
 
 struct PlantOptions {
   PlantModel model = PlantModel::kFull;
-  bool motor_lag = true;   // first-order lag on each rotor speed (tau_m from QuadrotorParams)
+  bool motor_lag = true;  // first-order lag on each rotor speed (tau_m from QuadrotorParams)
 };
 
 // Inputs held over one physics step.
@@ -53,8 +54,11 @@ class QuadrotorPlant {
   PlantOptions options_;
 };
 
-// One classical fourth-order Runge-Kutta step of size h with the input held (ZOH).
-void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h);
+// One classical fourth-order Runge-Kutta step of size h with the input held (ZOH). When
+// `xdot_start` is given it receives the first stage, the derivative at the start of the step (the
+// simulator's integrating accelerometer uses it, at no extra cost).
+void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h,
+             StateVector* xdot_start = nullptr);
 
 // Without motor lag the rotors follow the command instantly: copy it into the state.
 void ApplyInstantRotors(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u);
@@ -64,12 +68,13 @@ enum class DivergenceReason { kNone, kNonFinite, kTilt, kPosition };
 DivergenceReason CheckDivergence(const StateVector& x);
 const char* DivergenceReasonName(DivergenceReason reason);
 
-// The true lumped disturbance per channel as the controller's nominal model sees it (logged as d_*):
+// The true lumped disturbance per channel as the controller's nominal model sees it (logged as
+// d_*):
 //   translational = v' - [ (U1_nom/m_nom) R e3 - g e3 ]
 //   rotational    = w' - J_nom^-1 ( tau_nom - w x (J_nom w) )
 // where U_nom, tau_nom come from the actual rotor speeds through the nominal (eta = 1) map. It thus
-// contains external forces, payload, rotor loss, parameter mismatch and gyroscopic terms, and equals
-// what an ideal observer on the nominal design model converges to (spec §13 closed forms).
+// contains external forces, payload, rotor loss, parameter mismatch and gyroscopic terms, and
+// equals what an ideal observer on the nominal design model converges to (spec §13 closed forms).
 ChannelDisturbance CalcChannelDisturbance(const StateVector& x, const StateVector& xdot,
                                           const QuadrotorParams& nominal);
 

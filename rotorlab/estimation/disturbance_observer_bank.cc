@@ -104,4 +104,15 @@ void DisturbanceObserverBank::UpdateAttitude(const Vec3& euler_hat, const Vec3& 
   }
 }
 
+ChannelDisturbance DisturbanceObserverBank::ErrorBound() const {
+  ChannelDisturbance bound;
+  if (params_.kind == ObserverKind::kNone) return bound;
+  const double position_scale = params_.kind == ObserverKind::kAcceleration
+                                    ? 1.0 / params_.accel_filter_radps
+                                    : 3.0 / params_.position_bandwidth_radps;
+  bound.translational = position_scale * d_hat_rate_.translational.cwiseAbs();
+  bound.rotational = (3.0 / params_.attitude_bandwidth_radps) * d_hat_rate_.rotational.cwiseAbs();
+  return bound;
+}
+
 }  // namespace rotorlab

@@ -58,6 +58,10 @@ class DisturbanceObserverBank {
 
   const ChannelDisturbance& estimate() const { return d_hat_; }
   const ChannelDisturbance& estimate_rate() const { return d_hat_rate_; }
+  // δ̂_c, the tracking-lag bound on |d − d̂| that the current estimate rate implies (spec §10.4,
+  // §11.3): 3|ḋ̂_c|/ω_o for an ESO channel (the ramp lag of (s + ω_o)³) and |ḋ̂_c|/ω_f for a
+  // variant-B channel (first-order ramp lag); 0 without an observer.
+  ChannelDisturbance ErrorBound() const;
   ObserverKind kind() const { return params_.kind; }
   const ObserverParams& params() const { return params_; }
   bool position_initialized() const { return position_initialized_; }

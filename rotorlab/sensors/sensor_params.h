@@ -34,6 +34,12 @@ struct SensorParams {
   double accel_sigma_mps2 = 0.05;
   Vec3 accel_bias_mps2 = Vec3::Zero();  // b_a at t = 0, body frame
   double accel_bias_walk_mps2_per_sqrt_s = 0.0;
+  // true: the simulator hands the accelerometer the mean specific force over its sample period
+  // (an integrating, delta-velocity accelerometer: the ideal anti-aliasing filter); false: the
+  // value at the sampling instant. A point sample aliases rotor-speed chattering that is
+  // synchronous with the loop into a bias of the position estimate (a sign-law SMC at 500 Hz
+  // biases ẑ by ~2 cm).
+  bool accel_averaging = true;
 
   Vec3 gps_sigma_m{0.10, 0.10, 0.15};  // world axes x, y, z
   double gps_latency_s = 0.0;          // [0, kMaxGpsLatency_s]

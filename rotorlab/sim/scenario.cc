@@ -1,8 +1,10 @@
 #include "rotorlab/sim/scenario.h"
 
-#include <cmath>
 #include <fmt/format.h>
 
+#include <cmath>
+
+#include "rotorlab/control/controller_registry.h"
 #include "rotorlab/disturbance/disturbance_params.h"
 
 namespace rotorlab {
@@ -16,8 +18,8 @@ int TicksPer(double fast_hz, double slow_hz) {
   return static_cast<int>(rounded);
 }
 
-void CheckDivides(ValidationIssues& out, std::string_view key, double slow_hz, std::string_view fast_key,
-                  double fast_hz) {
+void CheckDivides(ValidationIssues& out, std::string_view key, double slow_hz,
+                  std::string_view fast_key, double fast_hz) {
   if (TicksPer(fast_hz, slow_hz) == 0) {
     out.push_back({std::string(key), FormatNumber(slow_hz),
                    fmt::format("must divide {} = {} exactly (an integer number of ticks)", fast_key,
@@ -42,10 +44,18 @@ ValidationIssues RateParams::Validate() const {
   return out;
 }
 
-int RateParams::inner_every() const { return TicksPer(physics_hz, inner_hz); }
-int RateParams::outer_every() const { return TicksPer(physics_hz, outer_hz); }
-int RateParams::gps_every() const { return TicksPer(physics_hz, gps_hz); }
-int RateParams::log_every() const { return TicksPer(physics_hz, log_hz); }
+int RateParams::inner_every() const {
+  return TicksPer(physics_hz, inner_hz);
+}
+int RateParams::outer_every() const {
+  return TicksPer(physics_hz, outer_hz);
+}
+int RateParams::gps_every() const {
+  return TicksPer(physics_hz, gps_hz);
+}
+int RateParams::log_every() const {
+  return TicksPer(physics_hz, log_hz);
+}
 
 ValidationIssues InitialConditionParams::Validate() const {
   ValidationIssues out;
@@ -57,6 +67,69 @@ ValidationIssues InitialConditionParams::Validate() const {
   CheckInterval(out, "euler_rad[1]", euler_rad[1], {-1.5, 1.5});
   CheckInterval(out, "euler_rad[2]", euler_rad[2], {-kPi, kPi});
   return out;
+}
+
+ValidationIssues EstimationParams::Validate() const {
+  ValidationIssues out;
+  AppendWithPrefix(out, "position_estimator", position_estimator.Validate());
+  ValidationIssues observer_issues = observer.settings.Validate();
+  // kind is ours, not the settings'; drop anything the settings say about their own kind.
+  std::erase_if(observer_issues, [](const ValidationIssue& i) { return i.key == "kind"; });
+  AppendWithPrefix(out, "observer", observer_issues);
+  return out;
+}
+
+bool IsProposedController(const ControllerParams& controller) {
+  return ControllerName(controller) == "dlsdf";
+}
+
+ObserverKind ResolveObserverKind(ObserverChoice choice, const ControllerParams& controller) {
+  switch (choice) {
+    case ObserverChoice::kPreset:
+      return IsProposedController(controller) ? ObserverKind::kEso : ObserverKind::kNone;
+    case ObserverChoice::kNone:
+      return ObserverKind::kNone;
+    case ObserverChoice::kEso:
+      return ObserverKind::kEso;
+    case ObserverChoice::kAcceleration:
+      return ObserverKind::kAcceleration;
+  }
+  return ObserverKind::kNone;
+}
+
+ResolvedEstimation ResolveEstimation(const ScenarioParams& s) {
+  ResolvedEstimation r;
+  r.state_source = s.estimation.state_source;
+  r.observer = s.estimation.observer.settings;
+  r.observer.kind = ResolveObserverKind(s.estimation.observer.kind, s.controller);
+  r.plant_motor_lag = s.plant.motor_lag;
+  if (s.paper_mode && !IsProposedController(s.controller)) {
+    r.state_source = StateSource::kTruth;
+    r.plant_motor_lag = false;
+    r.paper_mode_applied = true;
+  }
+  r.motor_model = s.estimation.motor_model && r.plant_motor_lag;
+  return r;
+}
+
+PlantOptions ResolvedPlantOptions(const ScenarioParams& s) {
+  PlantOptions options = s.plant;
+  options.motor_lag = ResolveEstimation(s).plant_motor_lag;
+  return options;
+}
+
+std::string_view StateSourceName(StateSource source) {
+  for (const auto& [name, value] : kStateSourceNames) {
+    if (value == source) return name;
+  }
+  return "unknown";
+}
+
+std::string_view ObserverChoiceName(ObserverChoice choice) {
+  for (const auto& [name, value] : kObserverChoiceNames) {
+    if (value == choice) return name;
+  }
+  return "unknown";
 }
 
 ValidationIssues ScenarioParams::Validate() const {
@@ -71,6 +144,27 @@ ValidationIssues ScenarioParams::Validate() const {
     AppendWithPrefix(out, fmt::format("disturbances[{}]", i), ValidateDisturbance(disturbances[i]));
   }
   AppendWithPrefix(out, "controller", ValidateController(controller));
+  AppendWithPrefix(out, "sensors", sensors.Validate());
+  AppendWithPrefix(out, "estimation", estimation.Validate());
+  if (!out.empty()) return out;
+
+  // Conditions that join sections.
+  const ResolvedEstimation resolved = ResolveEstimation(*this);
+  AppendWithPrefix(
+      out, "estimation.observer",
+      ValidateObserverRates(resolved.observer, 1.0 / rates.outer_hz, 1.0 / rates.inner_hz));
+  if (const auto* sliding = std::get_if<SlidingModeParams>(&controller);
+      sliding && sliding->adaptation.enabled && resolved.observer.kind == ObserverKind::kNone) {
+    out.push_back({"controller.adaptation.enabled", "true",
+                   "needs a disturbance observer (estimation.observer.kind is none for this "
+                   "controller; set it to eso or acceleration)"});
+  }
+  if (sensors.lidar_enabled && TicksPer(rates.outer_hz, sensors.lidar_hz) == 0) {
+    out.push_back({"sensors.lidar_hz", FormatNumber(sensors.lidar_hz),
+                   fmt::format("must divide rates.outer_hz = {} exactly (the altimeter update runs "
+                               "on outer ticks)",
+                               FormatNumber(rates.outer_hz))});
+  }
   return out;
 }
 

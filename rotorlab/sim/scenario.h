@@ -3,8 +3,11 @@
 // trajectory, disturbances, controller and seed. The config layer fills it from YAML
 // (docs/scenario-format.md); Simulate() consumes it.
 
+#include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "rotorlab/control/controller_params.h"
@@ -13,6 +16,8 @@
 #include "rotorlab/disturbance/disturbance_params.h"
 #include "rotorlab/dynamics/plant.h"
 #include "rotorlab/dynamics/quadrotor_params.h"
+#include "rotorlab/estimation/estimation_params.h"
+#include "rotorlab/sensors/sensor_params.h"
 #include "rotorlab/trajectory/trajectory_params.h"
 
 namespace rotorlab {
@@ -35,10 +40,48 @@ struct RateParams {
 };
 
 struct InitialConditionParams {
-  bool start_on_path = false;            // p(0) = p_d(0), v(0) = v_d(0), yaw(0) = yaw_d(0)
-  Vec3 position_m = Vec3::Zero();        // used when start_on_path is false
+  bool start_on_path = false;      // p(0) = p_d(0), v(0) = v_d(0), yaw(0) = yaw_d(0)
+  Vec3 position_m = Vec3::Zero();  // used when start_on_path is false
   Vec3 velocity_mps = Vec3::Zero();
   Vec3 euler_rad = Vec3::Zero();
+  ValidationIssues Validate() const;
+};
+
+// What the controller's state comes from (spec §11.1).
+//   kEstimator  position and velocity from the position estimator (GPS + accelerometer, spec §9),
+//               attitude from the AHRS and the body rates from the gyro (spec §3)
+//   kTruth      the true state (ideal sensing: baselines, debugging, the paper's comparison)
+// The sensors and the estimator run in both cases, so their output is always logged.
+enum class StateSource { kEstimator, kTruth };
+inline constexpr std::array<std::pair<std::string_view, StateSource>, 2> kStateSourceNames{{
+    {"estimator", StateSource::kEstimator},
+    {"truth", StateSource::kTruth},
+}};
+
+// Which disturbance observer runs (spec §10). kPreset follows the controller presets of spec §15.2:
+// the LESO for dlsdf (C-DLSDF), none for every other controller (C-SMC, C-FSMC, the baselines).
+enum class ObserverChoice { kPreset, kNone, kEso, kAcceleration };
+inline constexpr std::array<std::pair<std::string_view, ObserverChoice>, 4> kObserverChoiceNames{{
+    {"preset", ObserverChoice::kPreset},
+    {"none", ObserverChoice::kNone},
+    {"eso", ObserverChoice::kEso},
+    {"acceleration", ObserverChoice::kAcceleration},
+}};
+
+struct ScenarioObserverParams {
+  ObserverChoice kind = ObserverChoice::kPreset;
+  // Bandwidths, filter and discretisation; settings.kind is ignored (ResolveEstimation sets it).
+  ObserverParams settings;
+};
+
+struct EstimationParams {
+  StateSource state_source = StateSource::kEstimator;
+  // Û, the applied input the observers and the model-based PE input use: the controller's
+  // first-order model of the rotors (τ_m of its airframe) when the plant has motor lag, else the
+  // mixer output. false: Û is always the mixer output (an ablation: the lag then shows up as d).
+  bool motor_model = true;
+  PositionEstimatorParams position_estimator;
+  ScenarioObserverParams observer;
   ValidationIssues Validate() const;
 };
 
@@ -54,10 +97,34 @@ struct ScenarioParams {
   TrajectoryParams trajectory = HelixParams{};
   std::vector<DisturbanceParams> disturbances;
   ControllerParams controller = PdParams{};
+  SensorParams sensors;
+  EstimationParams estimation;
+  // Spec §15.2 "paper mode": every controller except dlsdf runs on the true state with no motor
+  // lag (and the observer its preset gives it); dlsdf keeps the scenario's sensing and lag.
+  bool paper_mode = false;
 
   // Every problem in every section, with keys prefixed by section ("airframe.mass_kg",
   // "trajectory.radius_m", "disturbances[1].start_s", "controller.position_kp[0]").
   ValidationIssues Validate() const;
 };
+
+// What a run actually uses once presets and paper mode are applied.
+struct ResolvedEstimation {
+  StateSource state_source = StateSource::kEstimator;
+  ObserverParams observer;  // kind resolved
+  bool plant_motor_lag = true;
+  bool motor_model = true;          // Û from the controller-side lag model
+  bool paper_mode_applied = false;  // paper mode changed this controller's setup
+};
+
+// True for the proposed method's controller (dlsdf), the one paper mode leaves alone.
+bool IsProposedController(const ControllerParams& controller);
+ObserverKind ResolveObserverKind(ObserverChoice choice, const ControllerParams& controller);
+ResolvedEstimation ResolveEstimation(const ScenarioParams& scenario);
+// The plant options the run uses (paper mode may turn the motor lag off).
+PlantOptions ResolvedPlantOptions(const ScenarioParams& scenario);
+
+std::string_view StateSourceName(StateSource source);
+std::string_view ObserverChoiceName(ObserverChoice choice);
 
 }  // namespace rotorlab

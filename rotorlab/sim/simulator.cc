@@ -3,17 +3,22 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/core/rotation.h"
+#include "rotorlab/estimation/acceleration.h"
 
 namespace rotorlab {
 
 const char* SimExitName(SimExit exit) {
   switch (exit) {
-    case SimExit::kRunning: return "running";
-    case SimExit::kCompleted: return "completed";
-    case SimExit::kDiverged: return "diverged";
+    case SimExit::kRunning:
+      return "running";
+    case SimExit::kCompleted:
+      return "completed";
+    case SimExit::kDiverged:
+      return "diverged";
   }
   return "unknown";
 }
@@ -23,6 +28,16 @@ namespace {
 std::int64_t TotalSteps(const ScenarioParams& s) {
   return static_cast<std::int64_t>(std::llround(s.horizon_s * s.rates.physics_hz));
 }
+
+SensorRates MakeSensorRates(const RateParams& r) {
+  SensorRates rates;
+  rates.inner_hz = r.inner_hz;
+  rates.outer_hz = r.outer_hz;
+  rates.gps_hz = r.gps_hz;
+  return rates;
+}
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
@@ -46,14 +61,24 @@ Simulation::Simulation(const ScenarioParams& scenario, Controller& controller)
     : scenario_(scenario),
       controller_(controller),
       controller_model_(MakeControllerContext(scenario).model),
-      plant_(scenario.airframe, scenario.plant),
+      resolved_(ResolveEstimation(scenario)),
+      plant_(scenario.airframe, ResolvedPlantOptions(scenario)),
       mixer_(controller_model_),
+      sensors_(scenario.sensors, MakeSensorRates(scenario.rates)),
+      estimator_(scenario.estimation.position_estimator, 0.0),
+      observers_(resolved_.observer, 1.0 / scenario.rates.outer_hz, 1.0 / scenario.rates.inner_hz,
+                 controller_model_.gravity_mps2),
       trajectory_(MakeTrajectory(scenario.trajectory)),
       h_(1.0 / scenario.rates.physics_hz),
+      inner_dt_(1.0 / scenario.rates.inner_hz),
+      outer_dt_(1.0 / scenario.rates.outer_hz),
       total_steps_(TotalSteps(scenario)),
       inner_every_(scenario.rates.inner_every()),
       outer_every_(scenario.rates.outer_every()),
-      log_every_(scenario.rates.log_every()) {
+      log_every_(scenario.rates.log_every()),
+      motor_decay_(controller_model_.motor_time_constant_s > 0.0
+                       ? std::exp(-inner_dt_ / controller_model_.motor_time_constant_s)
+                       : 0.0) {
   for (std::size_t i = 0; i < scenario.disturbances.size(); ++i) {
     auto d = MakeDisturbance(scenario.disturbances[i], scenario.airframe, static_cast<int>(i));
     if (d) disturbances_.push_back(std::move(d));
@@ -67,6 +92,9 @@ void Simulation::Reset() {
   status_ = SimStatus{};
   inner_ticks_ = saturated_ticks_ = compute_calls_ = timed_calls_ = 0;
   for (auto& d : disturbances_) d->Reset(scenario_.seed);
+  sensors_.Reset(scenario_.seed);
+  estimator_.Reset(0.0);
+  observers_.Reset();
   controller_.Reset();
 
   x_ = plant_.HoverState();
@@ -87,6 +115,95 @@ void Simulation::Reset() {
   mix_.rotor_speed_cmd = RotorSpeed(x_);
   mix_.achieved = mixer_.Forward(RotorSpeed(x_));
   ref_ = trajectory_->Sample(0.0);
+
+  launch_p_W_ = Position(x_);
+  launch_v_W_ = Velocity(x_);
+  euler_seen_ = Euler(x_);
+  w_seen_B_ = BodyRate(x_);
+  rotor_speed_hat_ = RotorSpeed(x_);
+  applied_hat_ = mix_.achieved;
+  pe_input_W_.setZero();
+  have_pe_input_ = false;
+  specific_force_sum_B_.setZero();
+  specific_force_count_ = 0;
+  euler_at_last_accel_ = Euler(x_);
+  control_input_ = ControlInput{};
+}
+
+Vec3 Simulation::AccelerometerInputB() {
+  if (scenario_.sensors.accel_averaging && specific_force_count_ > 0) {
+    const Vec3 mean = specific_force_sum_B_ / static_cast<double>(specific_force_count_);
+    specific_force_sum_B_.setZero();
+    specific_force_count_ = 0;
+    return mean;
+  }
+  specific_force_sum_B_.setZero();
+  specific_force_count_ = 0;
+  const StateVector xdot = plant_.CalcDerivatives(x_, input_);
+  return plant_.CalcSpecificForceB(x_, xdot);
+}
+
+void Simulation::RunOuterEstimation(double t, const Vec3& f_B_true,
+                                    const std::optional<double>& lidar_z) {
+  const double g = controller_model_.gravity_mps2;
+  const double m = controller_model_.mass_kg;
+  const Vec3 f_B_meas = sensors_.accel_B();
+  const Vec3& euler_meas = sensors_.euler();
+  const bool model_input =
+      scenario_.estimation.position_estimator.input == AccelerationInput::kModel;
+
+  // PE: predict over the outer period that just ended, then apply the fixes delivered now (a
+  // delayed fix is replayed from its measurement time). An averaging accelerometer's reading is
+  // the mean over exactly that period, rotated with the attitude at its midpoint; a point sample
+  // (and the model input) is the value of the previous outer tick, held.
+  if (t > 0.0 && scenario_.sensors.accel_averaging && !model_input) {
+    const Vec3 euler_mid = 0.5 * (euler_at_last_accel_ + euler_meas);
+    estimator_.Predict(WorldAccelerationFromImu(euler_mid, f_B_meas, g), outer_dt_);
+  } else if (have_pe_input_) {
+    estimator_.Predict(pe_input_W_, outer_dt_);
+  }
+  euler_at_last_accel_ = euler_meas;
+  if (sensors_.gps_new_fix()) {
+    const GpsFix& fix = *sensors_.gps_fix();
+    estimator_.CorrectPosition(fix.p_W, fix.t_meas_s);
+  }
+  if (lidar_z) estimator_.CorrectAltitude(*lidar_z, t);
+  pe_input_W_ = model_input ? ModelBasedAcceleration(applied_hat_.thrust_N, m, euler_meas, g,
+                                                     observers_.estimate().translational)
+                            : WorldAccelerationFromImu(euler_meas, f_B_meas, g);
+  have_pe_input_ = true;
+
+  if (observers_.kind() == ObserverKind::kNone) return;
+  const bool truth = resolved_.state_source == StateSource::kTruth;
+  if (!truth && !estimator_.initialized()) return;
+  PositionObserverInput in;
+  in.p_hat_W = truth ? Vec3(Position(x_)) : estimator_.p_W();
+  in.euler_hat = euler_seen_;
+  in.thrust_accel_mps2 = applied_hat_.thrust_N / m;
+  in.f_B = truth ? f_B_true : f_B_meas;
+  observers_.UpdatePosition(in, outer_dt_);
+}
+
+void Simulation::RunAttitudeObserver() {
+  if (observers_.kind() == ObserverKind::kNone) return;
+  const Vec3& J = controller_model_.inertia_kgm2;
+  const Vec3 eta_dot = EulerRateMatrix(euler_seen_) * w_seen_B_;
+  const Vec3 coupling((J.y() - J.z()) / J.x(), (J.z() - J.x()) / J.y(), (J.x() - J.y()) / J.z());
+  const Vec3 f_att(coupling.x() * eta_dot.y() * eta_dot.z(),
+                   coupling.y() * eta_dot.x() * eta_dot.z(),
+                   coupling.z() * eta_dot.x() * eta_dot.y());
+  const Vec3 u_mod = applied_hat_.tau_B.cwiseQuotient(J);
+  observers_.UpdateAttitude(euler_seen_, f_att, u_mod, inner_dt_);
+}
+
+void Simulation::UpdateMotorModel() {
+  if (!resolved_.motor_model) {
+    applied_hat_ = mix_.achieved;
+    return;
+  }
+  rotor_speed_hat_ =
+      mix_.rotor_speed_cmd + motor_decay_ * (rotor_speed_hat_ - mix_.rotor_speed_cmd);
+  applied_hat_ = mixer_.Forward(rotor_speed_hat_);
 }
 
 void Simulation::LogRow(SimLog& log, double t) {
@@ -116,6 +233,9 @@ void Simulation::LogRow(SimLog& log, double t) {
   log.Set(LogColumn::kVxRef, ref_.v_W.x());
   log.Set(LogColumn::kVyRef, ref_.v_W.y());
   log.Set(LogColumn::kVzRef, ref_.v_W.z());
+  log.Set(LogColumn::kAxRef, ref_.a_W.x());
+  log.Set(LogColumn::kAyRef, ref_.a_W.y());
+  log.Set(LogColumn::kAzRef, ref_.a_W.z());
   log.Set(LogColumn::kPsiRef, ref_.yaw);
   log.Set(LogColumn::kU1, u.thrust_N);
   log.Set(LogColumn::kU2, u.tau_B.x() / l);
@@ -131,6 +251,27 @@ void Simulation::LogRow(SimLog& log, double t) {
   log.Set(LogColumn::kDPhi, d.rotational.x());
   log.Set(LogColumn::kDTheta, d.rotational.y());
   log.Set(LogColumn::kDPsi, d.rotational.z());
+  const ChannelDisturbance& dhat = observers_.estimate();
+  log.Set(LogColumn::kDhatX, dhat.translational.x());
+  log.Set(LogColumn::kDhatY, dhat.translational.y());
+  log.Set(LogColumn::kDhatZ, dhat.translational.z());
+  log.Set(LogColumn::kDhatPhi, dhat.rotational.x());
+  log.Set(LogColumn::kDhatTheta, dhat.rotational.y());
+  log.Set(LogColumn::kDhatPsi, dhat.rotational.z());
+  const bool pe = estimator_.initialized();
+  const Vec3 p_hat = pe ? estimator_.p_W() : Vec3::Constant(kNaN);
+  const Vec3 v_hat = pe ? estimator_.v_W() : Vec3::Constant(kNaN);
+  log.Set(LogColumn::kXHat, p_hat.x());
+  log.Set(LogColumn::kYHat, p_hat.y());
+  log.Set(LogColumn::kZHat, p_hat.z());
+  log.Set(LogColumn::kVxHat, v_hat.x());
+  log.Set(LogColumn::kVyHat, v_hat.y());
+  log.Set(LogColumn::kVzHat, v_hat.z());
+  const auto& fix = sensors_.gps_fix();
+  const Vec3 gps = fix ? fix->p_W : Vec3::Constant(kNaN);
+  log.Set(LogColumn::kGpsX, gps.x());
+  log.Set(LogColumn::kGpsY, gps.y());
+  log.Set(LogColumn::kGpsZ, gps.z());
   log.Set(LogColumn::kSaturated, mix_.saturated ? 1.0 : 0.0);
 }
 
@@ -151,17 +292,46 @@ bool Simulation::Step(SimLog& log) {
   input_.effects.Clear();
   for (auto& d : disturbances_) d->Apply(t, h_, x_, input_.effects);
 
-  // 3./4. Controller and mixer on inner ticks.
-  if (n_ % inner_every_ == 0) {
+  // 2. Sensors, from the state at t_n.
+  const bool inner_tick = n_ % inner_every_ == 0;
+  const bool outer_tick = n_ % outer_every_ == 0;
+  const bool truth = resolved_.state_source == StateSource::kTruth;
+  if (inner_tick) {
+    sensors_.SampleInner(t, x_);
+    euler_seen_ = truth ? Vec3(Euler(x_)) : sensors_.euler();
+    w_seen_B_ = truth ? Vec3(BodyRate(x_)) : sensors_.gyro_B();
+  }
+  if (outer_tick) {
+    const Vec3 f_B_true = AccelerometerInputB();
+    sensors_.SampleAccelerometer(t, f_B_true, input_.effects.sensor_faults);
+    sensors_.SampleGps(t, x_, input_.effects.sensor_faults);
+    const std::optional<double> lidar_z = sensors_.SampleLidar(t, x_);
+    // 3. Position estimator and position observer.
+    RunOuterEstimation(t, f_B_true, lidar_z);
+  }
+
+  // 4. Attitude observer, controller, mixer and motor model on inner ticks.
+  if (inner_tick) {
+    RunAttitudeObserver();
     ref_ = trajectory_->Sample(t);
-    ControlInput in;
+    ControlInput& in = control_input_;
     in.t = t;
-    in.outer_tick = (n_ % outer_every_ == 0);
-    in.state.p_W = Position(x_);
-    in.state.v_W = Velocity(x_);
-    in.state.euler = Euler(x_);
-    in.state.w_B = BodyRate(x_);
+    in.outer_tick = outer_tick;
+    if (truth) {
+      in.state.p_W = Position(x_);
+      in.state.v_W = Velocity(x_);
+    } else if (estimator_.initialized()) {
+      in.state.p_W = estimator_.p_W();
+      in.state.v_W = estimator_.v_W();
+    } else {
+      in.state.p_W = launch_p_W_;
+      in.state.v_W = launch_v_W_;
+    }
+    in.state.euler = euler_seen_;
+    in.state.w_B = w_seen_B_;
     in.ref = ref_;
+    in.dhat = observers_.estimate();
+    in.dhat_error_bound = observers_.ErrorBound();
 
     const auto start = std::chrono::steady_clock::now();
     const Command cmd = controller_.Compute(in);
@@ -174,6 +344,7 @@ bool Simulation::Step(SimLog& log) {
 
     mix_ = mixer_.Mix(cmd);
     input_.rotor_speed_cmd = mix_.rotor_speed_cmd;
+    UpdateMotorModel();
     ++inner_ticks_;
     if (mix_.saturated) ++saturated_ticks_;
   }
@@ -184,7 +355,11 @@ bool Simulation::Step(SimLog& log) {
 
   // 6. Integrate to t_n+1.
   StateVector next = x_;
-  StepRk4(plant_, next, input_, h_);
+  StepRk4(plant_, next, input_, h_, &xdot_start_);
+  if (scenario_.sensors.accel_averaging) {
+    specific_force_sum_B_ += plant_.CalcSpecificForceB(x_, xdot_start_);
+    ++specific_force_count_;
+  }
   const DivergenceReason reason = CheckDivergence(next);
   if (reason != DivergenceReason::kNone) {
     status_.exit = SimExit::kDiverged;

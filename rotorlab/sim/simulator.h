@@ -1,16 +1,28 @@
 #pragma once
 // The multi-rate closed loop (spec §5). One physics tick at t_n = n h runs, in this order:
 //   1. disturbances and faults for [t_n, t_n+1) are sampled into ExternalEffects;
-//   2. (sensors: issue 4) the controller sees the true state;
-//   3./4. on an inner tick: reference, controller (its outer loop flagged on outer ticks), mixer;
-//   5. on a log tick: one SimLog row (true state, reference, achieved U, rotor speeds, true d_*);
+//   2. the sensors are sampled from the state at t_n (each at its own rate, sensors/README.md);
+//   3. on an outer tick: PE predict over the last outer period with the acceleration of the
+//      previous outer tick, GPS (and LiDAR) update when a fix is delivered, the position-DO update
+//      with Û1 of the previous inner tick;
+//   4. on an inner tick: the attitude-DO update with Û of the previous tick, reference,
+//      controller (its outer loop flagged on outer ticks), mixer, controller-side motor model
+//      (Û for the observers: Ω̂ follows the rotor command through e^{-h/τ_m} over the inner
+//      period, Û = the nominal rotor map of Ω̂; without motor lag Û is the mixer output);
+//   5. on a log tick: one SimLog row (true state, reference, achieved U, rotor speeds, true d_*,
+//      d̂, the PE output and the last GPS fix);
 //   6. the plant is integrated to t_n+1 with RK4, inputs held.
+// The sensors, the PE and the observer always run; ResolveEstimation (scenario.h) says whether the
+// controller sees their output or the truth. With the estimator as state source the controller
+// sees p̂, v̂ (PE), η̃ (AHRS) and ω̃ (gyro); before the PE's first fix (GPS latency or an outage at
+// take-off) it sees the launch position and velocity of the initial condition.
 // After each step the state is checked for divergence (spec §2.3); a diverged run stops with the
 // reason and time and never logs a non-finite state. Everything is allocated in the constructor:
 // Step() allocates nothing and does no I/O.
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "rotorlab/control/controller.h"
@@ -20,6 +32,9 @@
 #include "rotorlab/disturbance/disturbance.h"
 #include "rotorlab/dynamics/mixer.h"
 #include "rotorlab/dynamics/plant.h"
+#include "rotorlab/estimation/disturbance_observer_bank.h"
+#include "rotorlab/estimation/position_estimator.h"
+#include "rotorlab/sensors/sensor_suite.h"
 #include "rotorlab/sim/scenario.h"
 #include "rotorlab/trajectory/trajectory.h"
 
@@ -31,15 +46,15 @@ const char* SimExitName(SimExit exit);
 struct SimStatus {
   SimExit exit = SimExit::kRunning;
   DivergenceReason reason = DivergenceReason::kNone;
-  double end_time_s = 0.0;        // time of the last valid state
-  std::int64_t steps = 0;         // physics steps taken
+  double end_time_s = 0.0;  // time of the last valid state
+  std::int64_t steps = 0;   // physics steps taken
 };
 
 // Wall-clock cost of the controller's Compute(), excluding the first kWarmupCalls calls (spec M9).
 // Non-deterministic by nature: reported, never part of the log.
 struct ControllerTiming {
   static constexpr int kWarmupCalls = 100;
-  std::int64_t calls = 0;          // timed calls
+  std::int64_t calls = 0;  // timed calls
   double mean_us = 0.0;
   double p99_us = 0.0;
 };
@@ -48,7 +63,7 @@ struct SimResult {
   SimStatus status;
   ControllerTiming controller_timing;
   double wall_time_s = 0.0;
-  double real_time_factor = 0.0;   // simulated seconds per wall second
+  double real_time_factor = 0.0;  // simulated seconds per wall second
   std::int64_t inner_ticks = 0;
   std::int64_t saturated_ticks = 0;
 };
@@ -78,26 +93,59 @@ class Simulation {
   const std::vector<double>& controller_times_ns() const { return controller_ns_; }
   std::int64_t timed_calls() const { return timed_calls_; }
   const QuadrotorParams& controller_model() const { return controller_model_; }
+  const ResolvedEstimation& estimation() const { return resolved_; }
+  const SensorSuite& sensors() const { return sensors_; }
+  const PositionEstimator& estimator() const { return estimator_; }
+  const DisturbanceObserverBank& observers() const { return observers_; }
+  // What the controller saw on the last inner tick, and the applied input Û of the motor model.
+  const ControlInput& last_control_input() const { return control_input_; }
+  const Command& applied_input_estimate() const { return applied_hat_; }
 
  private:
   void LogRow(SimLog& log, double t);
+  void RunOuterEstimation(double t, const Vec3& f_B_true, const std::optional<double>& lidar_z);
+  // The specific force the accelerometer sees at an outer tick: the mean over the period just
+  // ended (accel_averaging) or the value at t_n.
+  Vec3 AccelerometerInputB();
+  void RunAttitudeObserver();
+  void UpdateMotorModel();
 
   ScenarioParams scenario_;
   Controller& controller_;
   QuadrotorParams controller_model_;
+  ResolvedEstimation resolved_;
   QuadrotorPlant plant_;
   Mixer mixer_;
+  SensorSuite sensors_;
+  PositionEstimator estimator_;
+  DisturbanceObserverBank observers_;
   std::unique_ptr<Trajectory> trajectory_;
   std::vector<std::unique_ptr<Disturbance>> disturbances_;
 
   double h_;
+  double inner_dt_, outer_dt_;
   std::int64_t total_steps_;
   int inner_every_, outer_every_, log_every_;
+  double motor_decay_;  // e^{-inner_dt/τ_m} of the controller-side motor model
 
   StateVector x_;
   PlantInput input_;
   MixerOutput mix_;
   Reference ref_;
+  ControlInput control_input_;
+  // The measured (or, with the truth source, true) attitude and body rate of the current tick.
+  Vec3 euler_seen_ = Vec3::Zero();
+  Vec3 w_seen_B_ = Vec3::Zero();
+  Vec3 launch_p_W_ = Vec3::Zero();
+  Vec3 launch_v_W_ = Vec3::Zero();
+  Vec4 rotor_speed_hat_ = Vec4::Zero();  // Ω̂ of the controller-side motor model
+  Command applied_hat_;                  // Û
+  Vec3 pe_input_W_ = Vec3::Zero();       // a_W for the next PE predict (point-sampled input)
+  bool have_pe_input_ = false;
+  Vec3 specific_force_sum_B_ = Vec3::Zero();  // Σ f_B over the physics steps since the last
+  int specific_force_count_ = 0;              // accelerometer sample (accel_averaging)
+  Vec3 euler_at_last_accel_ = Vec3::Zero();   // AHRS reading at the previous outer tick
+  StateVector xdot_start_;                    // first RK4 stage of the current step
   std::int64_t n_ = 0;
   SimStatus status_;
   std::int64_t inner_ticks_ = 0;

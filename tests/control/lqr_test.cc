@@ -347,6 +347,7 @@ TEST(LqrController, InvalidWeightsThrowAtConstruction) {
 
 TEST(LqrClosedLoop, TracksTheDefaultHelixWithTrueStates) {
   ScenarioParams s;
+  s.estimation.state_source = StateSource::kTruth;
   s.name = "lqr-helix";
   s.horizon_s = 60.0;
   s.rates.log_hz = 100.0;

@@ -331,6 +331,7 @@ TEST(PidParams, ValidationNamesTheKey) {
 // Closed loop on the default scenario: helix, truth states, no noise, 60 s.
 TEST(PidController, TracksTheDefaultHelix) {
   ScenarioParams s;
+  s.estimation.state_source = StateSource::kTruth;
   s.horizon_s = 60.0;
   PidController c(PidParams{}, MakeControllerContext(s));
   SimLog log;

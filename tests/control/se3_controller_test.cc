@@ -226,6 +226,7 @@ TEST(Se3Params, ValidationNamesTheKey) {
 // turns from one inner tick to the next.
 TEST(Se3Controller, DesiredRateIsTheRateOfTheCommandedAttitudeInClosedLoop) {
   ScenarioParams s;
+  s.estimation.state_source = StateSource::kTruth;
   s.horizon_s = 6.0;
   const ControllerContext ctx = MakeControllerContext(s);
   GeometricSe3Controller c(Se3Params{}, ctx);
@@ -253,6 +254,7 @@ TEST(Se3Controller, DesiredRateIsTheRateOfTheCommandedAttitudeInClosedLoop) {
 
 double SteadyStateRms(const Se3Params& p, double* max_e) {
   ScenarioParams s;
+  s.estimation.state_source = StateSource::kTruth;
   s.horizon_s = 60.0;
   GeometricSe3Controller c(p, MakeControllerContext(s));
   SimLog log;

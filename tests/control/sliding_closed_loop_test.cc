@@ -53,7 +53,8 @@ double ChatteringPercent(const SimLog& log, std::size_t begin, std::size_t end, 
 }
 
 RunSummary RunHelix(const SlidingModeParams& params) {
-  ScenarioParams scenario;  // defaults: helix, paper airframe, truth states, no disturbance
+  ScenarioParams scenario;  // defaults: helix, paper airframe, no disturbance
+  scenario.estimation.state_source = StateSource::kTruth;
   scenario.horizon_s = 60.0;
   EXPECT_TRUE(scenario.Validate().empty());
   auto controller = MakeSlidingModeController(params, MakeControllerContext(scenario));

@@ -214,6 +214,7 @@ TEST(SuperTwistingParams, ValidationNamesTheKey) {
 // Closed loop on the default scenario: helix, truth states, no noise, 60 s.
 TEST(SuperTwistingController, TracksTheDefaultHelix) {
   ScenarioParams s;
+  s.estimation.state_source = StateSource::kTruth;
   s.horizon_s = 60.0;
   SuperTwistingController c(SuperTwistingParams{}, MakeControllerContext(s));
   SimLog log;

@@ -1,8 +1,9 @@
 #include "rotorlab/sim/simulator.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstring>
-#include <gtest/gtest.h>
 
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/control/pd_controller.h"
@@ -12,6 +13,7 @@ namespace {
 
 ScenarioParams ShortHelix(double horizon = 20.0) {
   ScenarioParams s;
+  s.estimation.state_source = StateSource::kTruth;
   s.name = "test-helix";
   s.horizon_s = horizon;
   return s;
@@ -37,6 +39,7 @@ bool BitwiseEqual(const SimLog& a, const SimLog& b) {
 
 TEST(Simulator, HoverAtRestStaysAtRest) {
   ScenarioParams s;
+  s.estimation.state_source = StateSource::kTruth;
   s.horizon_s = 5.0;
   s.trajectory = HoverParams{Vec3::Zero(), 0.0, 0.0, 1.0};
   SimResult r;
