@@ -16,5 +16,5 @@ add_executable(rotorlab main.cc cmd_list.cc cmd_validate.cc cmd_simulate.cc cmd_
                         cmd_export_fll.cc)
 target_include_directories(rotorlab PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated
                                             ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rotorlab PRIVATE rotorlab::sim rotorlab::config rotorlab::io CLI11::CLI11)
+target_link_libraries(rotorlab PRIVATE rotorlab::sim rotorlab::experiment rotorlab::config rotorlab::io CLI11::CLI11)
 rotorlab_target_defaults(rotorlab)

@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/control/controller_registry.h"
+#include "rotorlab/experiment/run_scoring.h"
 #include "rotorlab/io/csv_writer.h"
 #include "rotorlab/io/file_writer.h"
 #include "rotorlab/sim/simulator.h"
@@ -38,6 +39,14 @@ ScenarioParams LoadWithOptions(const SimulateOptions& opt) {
     s.seed = static_cast<std::uint64_t>(*opt.seed);
   }
   return s;
+}
+
+nlohmann::json MetricsJson(const ScenarioParams& s, const SimLog& log) {
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const NamedMetric& m : ScoreRun(s, log)) {
+    metrics[std::string(m.name)] = m.value ? nlohmann::json(*m.value) : nlohmann::json(nullptr);
+  }
+  return metrics;
 }
 
 nlohmann::json SummaryJson(const ScenarioParams& s, const SimResult& r,
@@ -132,8 +141,9 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
       std::filesystem::create_directories(out);
       io::WriteLogCsv(log, out / "log.csv");
       io::WriteFileAtomic(out / "scenario.yaml", DumpScenarioYaml(scenario));
-      io::WriteJsonAtomic(out / "summary.json",
-                          SummaryJson(scenario, result, feasibility, opt->scenario));
+      nlohmann::json summary = SummaryJson(scenario, result, feasibility, opt->scenario);
+      summary["metrics"] = MetricsJson(scenario, log);
+      io::WriteJsonAtomic(out / "summary.json", summary);
     } catch (const std::exception& e) {
       fmt::print(stderr, "rotorlab simulate: {}\n", e.what());
       exit_code = kExitFailure;

@@ -1,14 +1,14 @@
 // Runs build/bin/rotorlab as a user would and checks exit codes, stderr and the files it writes.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 namespace fs = std::filesystem;
 
@@ -31,7 +31,8 @@ class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("rotorlab-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("rotorlab-cli-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -73,9 +74,9 @@ TEST_F(Cli, Version) {
 TEST_F(Cli, ListEverySection) {
   const Result r = Run("list");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* s : {"airframes:", "trajectories:", "disturbances:", "controllers:", "paper",
-                        "realistic", "helix", "diamond", "lemniscate", "paper_random", "wind",
-                        "rotor_loss", "pd"}) {
+  for (const char* s :
+       {"airframes:", "trajectories:", "disturbances:", "controllers:", "paper", "realistic",
+        "helix", "diamond", "lemniscate", "paper_random", "wind", "rotor_loss", "pd"}) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
   }
   const Result c = Run("list controllers");
@@ -94,13 +95,16 @@ TEST_F(Cli, ValidateEveryShippedScenario) {
 
 TEST_F(Cli, SimulateWritesLogAndSummary) {
   const fs::path out = dir_ / "run";
-  const Result r = Run("simulate scenarios/s1-paper.yaml --seed 4 --set horizon_s=3 --out " +
-                       out.string());
+  const Result r =
+      Run("simulate scenarios/s1-paper.yaml --seed 4 --set horizon_s=3 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string csv = ReadFile(out / "log.csv");
   const std::string header = csv.substr(0, csv.find('\n'));
   EXPECT_EQ(header.rfind("t,x,y,z,vx,vy,vz,phi,theta,psi,p,q,r,x_ref,y_ref,z_ref,", 0), 0u);
-  for (const char* c : {"psi_ref", "U1", "U4", "Omega1", "Omega4", "d_x", "d_psi"}) {
+  for (const char* c :
+       {"psi_ref", "U1",     "U4",     "Omega1",   "Omega4",     "d_x",     "d_psi", "x_hat",
+        "y_hat",   "z_hat",  "vx_hat", "vy_hat",   "vz_hat",     "gps_x",   "gps_y", "gps_z",
+        "dhat_x",  "dhat_y", "dhat_z", "dhat_phi", "dhat_theta", "dhat_psi"}) {
     EXPECT_NE(header.find(c), std::string::npos) << c;
   }
   EXPECT_EQ(Lines(csv), 1 + 3001);  // header + 1 kHz over [0, 3] s
@@ -109,11 +113,21 @@ TEST_F(Cli, SimulateWritesLogAndSummary) {
   EXPECT_EQ(summary["seed"], 4);
   EXPECT_GT(summary["real_time_factor"].get<double>(), 0.0);
   EXPECT_GT(summary["wall_time_s"].get<double>(), 0.0);
+  // Every metric of the table (docs/metrics.md), a number or null where undefined.
+  ASSERT_TRUE(summary.contains("metrics"));
+  for (const char* key : {"ise_x", "chattering_pct", "steady_state_error_m"}) {
+    ASSERT_TRUE(summary["metrics"].contains(key)) << key;
+    EXPECT_TRUE(summary["metrics"][key].is_number()) << key;
+  }
+  EXPECT_GE(summary["metrics"]["chattering_pct"].get<double>(), 0.0);
+  ASSERT_TRUE(summary.contains("estimation"));
+  EXPECT_TRUE(summary["estimation"].contains("state_source"));
   EXPECT_TRUE(fs::exists(out / "scenario.yaml"));
   // The resolved scenario reproduces the run byte for byte.
   const fs::path again = dir_ / "again";
-  ASSERT_EQ(Run("simulate " + (out / "scenario.yaml").string() + " --out " + again.string())
-                .exit_code, 0);
+  ASSERT_EQ(
+      Run("simulate " + (out / "scenario.yaml").string() + " --out " + again.string()).exit_code,
+      0);
   EXPECT_EQ(ReadFile(again / "log.csv"), csv);
 }
 
@@ -135,7 +149,8 @@ TEST_F(Cli, BadInputIsOneLineExitTwoAndNoOutput) {
     std::string fragment;
   };
   const fs::path unknown = Write("unknown.yaml", "name: x\nbogus_key_xyz: 1\n");
-  const fs::path negative = Write("negative.yaml", "name: x\nairframe: {preset: paper, mass_kg: -2}\n");
+  const fs::path negative =
+      Write("negative.yaml", "name: x\nairframe: {preset: paper, mass_kg: -2}\n");
   const fs::path empty = Write("empty.yaml", "");
   const std::vector<Case> cases = {
       {"simulate " + unknown.string(), "bogus_key_xyz"},
@@ -162,8 +177,8 @@ TEST_F(Cli, BadInputIsOneLineExitTwoAndNoOutput) {
 
 TEST_F(Cli, BadInputNeverDestroysEarlierResults) {
   const fs::path out = dir_ / "keep";
-  ASSERT_EQ(Run("simulate scenarios/s7-step.yaml --set horizon_s=1 --out " + out.string()).exit_code,
-            0);
+  ASSERT_EQ(
+      Run("simulate scenarios/s7-step.yaml --set horizon_s=1 --out " + out.string()).exit_code, 0);
   const std::string before = ReadFile(out / "log.csv");
   const fs::path bad = Write("bad.yaml", "name: x\nhorizon_s: -1\n");
   EXPECT_EQ(Run("simulate " + bad.string() + " --out " + out.string()).exit_code, 2);
@@ -173,9 +188,11 @@ TEST_F(Cli, BadInputNeverDestroysEarlierResults) {
 TEST_F(Cli, DivergedRunIsAResult) {
   const fs::path out = dir_ / "div";
   // An absurd attitude gain makes the discrete inner loop unstable: the run must end cleanly.
-  const Result r = Run("simulate scenarios/s7-step.yaml --controller pd"
-                       " --set controller.attitude_kp=[900000,900000,36]"
-                       " --set controller.attitude_kd=[9000,9000,12] --out " + out.string());
+  const Result r =
+      Run("simulate scenarios/s7-step.yaml --controller pd"
+          " --set controller.attitude_kp=[900000,900000,36]"
+          " --set controller.attitude_kd=[9000,9000,12] --out " +
+          out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = nlohmann::json::parse(ReadFile(out / "summary.json"));
   EXPECT_EQ(summary["exit_status"], "diverged");
@@ -226,7 +243,8 @@ TEST_F(Cli, ExportFllWritesTheRuleBase) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("Engine:"), std::string::npos);
   int rules = 0;
-  for (std::size_t pos = 0; (pos = r.out.find("rule: if", pos)) != std::string::npos; ++pos) ++rules;
+  for (std::size_t pos = 0; (pos = r.out.find("rule: if", pos)) != std::string::npos; ++pos)
+    ++rules;
   EXPECT_EQ(rules, 49);
   const fs::path out = dir_ / "dlsdf.fll";
   const Result d = Run("export-fll --controller dlsdf --channel roll --out " + out.string());

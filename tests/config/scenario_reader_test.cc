@@ -57,7 +57,8 @@ TEST(ShippedScenarios, EveryFileParsesAndValidates) {
     EXPECT_TRUE(s.Validate().empty());
     EXPECT_EQ(s.name, file.stem().string()) << "name should match the file name";
     EXPECT_FALSE(s.description.empty());
-    EXPECT_EQ(ControllerName(s.controller), "dlsdf") << "the shipped scenarios fly the proposed controller";
+    EXPECT_EQ(ControllerName(s.controller), "dlsdf")
+        << "the shipped scenarios fly the proposed controller";
     EXPECT_TRUE(names.insert(s.name).second) << "duplicate scenario name " << s.name;
     EXPECT_EQ(s.horizon_s, s.name == "s7-step" ? 30.0 : 100.0);
   }
@@ -362,10 +363,10 @@ TEST(DumpScenarioYaml, ShippedScenariosRoundTrip) {
     const std::string dump = DumpScenarioYaml(s);
     EXPECT_EQ(DumpScenarioYaml(RoundTrip(s)), dump);
     // Fully resolved: every section is written even where the file left it out.
-    for (const char* key :
-         {"\nseed: ", "\nhorizon_s: ", "\nairframe:\n  preset: ", "\nplant:\n", "\nrates:\n",
-          "\ninitial:\n", "\ntrajectory:\n  type: ", "\ndisturbances:",
-          "\ncontroller:\n  name: dlsdf\n", "\n  motor_time_constant_s: ", "\n  x:\n    lambda: "}) {
+    for (const char* key : {"\nseed: ", "\nhorizon_s: ", "\nairframe:\n  preset: ", "\nplant:\n",
+                            "\nrates:\n", "\ninitial:\n", "\ntrajectory:\n  type: ",
+                            "\ndisturbances:", "\ncontroller:\n  name: dlsdf\n",
+                            "\n  motor_time_constant_s: ", "\n  x:\n    lambda: "}) {
       EXPECT_NE(dump.find(key), std::string::npos) << key;
     }
   }
@@ -522,6 +523,355 @@ TEST(KindTables, ListedNames) {
                                       "parameter_mismatch", "gps_outage", "accel_bias_step"}));
   for (const auto& k : DisturbanceKinds()) EXPECT_FALSE(k.description.empty()) << k.name;
   for (const auto& k : TrajectoryKinds()) EXPECT_FALSE(k.description.empty()) << k.name;
+}
+
+// ---------------------------------------------------------------- sensors, estimation, adaptation
+
+// What a rejected parse threw; `thrown` false when it parsed.
+struct Rejection {
+  bool thrown = false;
+  std::string what, file, key, reason;
+  int line = 0;
+};
+
+Rejection RejectionOf(std::string_view text, const std::vector<std::string>& overrides = {}) {
+  Rejection r;
+  try {
+    ParseScenario(text, "est.yaml", overrides);
+  } catch (const ConfigError& e) {
+    r = {true, e.what(), e.file(), e.key(), e.reason(), e.line()};
+  }
+  return r;
+}
+
+bool Parses(std::string_view text) {
+  return !RejectionOf(text).thrown;
+}
+
+TEST(EstimationSections, AbsentSectionsKeepTheDefaults) {
+  const ScenarioParams s = ParseScenario("name: m\n", "m.yaml");
+  EXPECT_FALSE(s.sensors.noise_free);
+  EXPECT_EQ(s.sensors.gps_latency_s, 0.0);
+  EXPECT_FALSE(s.sensors.lidar_enabled);
+  EXPECT_EQ(s.estimation.state_source, StateSource::kEstimator);
+  EXPECT_TRUE(s.estimation.motor_model);
+  EXPECT_EQ(s.estimation.observer.kind, ObserverChoice::kPreset);
+  EXPECT_EQ(s.estimation.observer.settings.position_bandwidth_radps, 4.0);
+  EXPECT_EQ(s.estimation.position_estimator.input, AccelerationInput::kAccelerometer);
+  EXPECT_FALSE(s.paper_mode);
+}
+
+TEST(EstimationSections, ParsedIntoTheStruct) {
+  const ScenarioParams s = ParseScenario(
+      "name: est\n"
+      "sensors: {noise_free: true, gps_latency_s: 0.05, lidar_enabled: true}\n"
+      "estimation:\n"
+      "  state_source: truth\n"
+      "  observer: {kind: acceleration, accel_filter_radps: 8}\n"
+      "  position_estimator: {input: model, estimate_accel_bias: true}\n"
+      "paper_mode: true\n"
+      "controller: {name: dlsdf, adaptation: {enabled: true, kappa: 2}}\n",
+      "est.yaml");
+  const SensorParams sensor_defaults;
+  EXPECT_TRUE(s.sensors.noise_free);
+  EXPECT_EQ(s.sensors.gps_latency_s, 0.05);
+  EXPECT_TRUE(s.sensors.lidar_enabled);
+  EXPECT_EQ(s.sensors.lidar_hz, sensor_defaults.lidar_hz);  // the rest keep their defaults
+  EXPECT_EQ(s.sensors.gyro_sigma_radps, sensor_defaults.gyro_sigma_radps);
+  EXPECT_EQ(s.sensors.gps_sigma_m, sensor_defaults.gps_sigma_m);
+
+  EXPECT_EQ(s.estimation.state_source, StateSource::kTruth);
+  EXPECT_TRUE(s.estimation.motor_model);
+  EXPECT_EQ(s.estimation.observer.kind, ObserverChoice::kAcceleration);
+  EXPECT_EQ(s.estimation.observer.settings.accel_filter_radps, 8.0);
+  EXPECT_EQ(s.estimation.observer.settings.position_bandwidth_radps,
+            ObserverParams{}.position_bandwidth_radps);
+  EXPECT_EQ(s.estimation.observer.settings.discretisation, EsoDiscretisation::kEuler);
+  EXPECT_EQ(s.estimation.position_estimator.input, AccelerationInput::kModel);
+  EXPECT_TRUE(s.estimation.position_estimator.estimate_accel_bias);
+  EXPECT_EQ(s.estimation.position_estimator.accel_sigma_mps2,
+            PositionEstimatorParams{}.accel_sigma_mps2);
+  EXPECT_TRUE(s.paper_mode);
+
+  ASSERT_TRUE(std::holds_alternative<SlidingModeParams>(s.controller));
+  const auto& smc = std::get<SlidingModeParams>(s.controller);
+  EXPECT_EQ(smc.reaching, ReachingLaw::kSignedDistance);
+  EXPECT_TRUE(smc.adaptation.enabled);
+  EXPECT_EQ(smc.adaptation.kappa, 2.0);
+  EXPECT_EQ(smc.adaptation.gamma_lambda, SlidingAdaptationParams{}.gamma_lambda);
+  EXPECT_EQ(smc.x.k, DlsdfDefaults().x.k);  // the gains keep the §7.5 defaults
+
+  // What the run uses: dlsdf is the proposed controller, so paper mode leaves it alone.
+  const ResolvedEstimation r = ResolveEstimation(s);
+  EXPECT_EQ(r.observer.kind, ObserverKind::kAcceleration);
+  EXPECT_EQ(r.state_source, StateSource::kTruth);
+  EXPECT_FALSE(r.paper_mode_applied);
+}
+
+TEST(EstimationSections, UnknownObserverKey) {
+  const Rejection r = RejectionOf("name: e\nestimation:\n  observer:\n    kindd: eso\n");
+  ASSERT_TRUE(r.thrown);
+  EXPECT_EQ(r.file, "est.yaml");
+  EXPECT_EQ(r.line, 4);
+  EXPECT_EQ(r.key, "estimation.observer.kindd");
+  EXPECT_EQ(r.reason.rfind("unknown key; valid keys", 0), 0u) << r.what;
+  for (const char* key : {"kind", "position_bandwidth_radps", "attitude_bandwidth_radps",
+                          "accel_filter_radps", "discretisation"}) {
+    EXPECT_NE(r.reason.find(key), std::string::npos) << key << " missing from: " << r.what;
+  }
+}
+
+TEST(EstimationSections, UnknownStateSourceListsTheNames) {
+  const Rejection r = RejectionOf("name: e\nestimation:\n  state_source: gps\n");
+  ASSERT_TRUE(r.thrown);
+  EXPECT_EQ(r.line, 3);
+  EXPECT_EQ(r.key, "estimation.state_source");
+  EXPECT_EQ(r.reason, "unknown value 'gps'; valid values: estimator, truth") << r.what;
+  const Rejection kind = RejectionOf("name: e\nestimation: {observer: {kind: luenberger}}\n");
+  ASSERT_TRUE(kind.thrown);
+  EXPECT_EQ(kind.key, "estimation.observer.kind");
+  EXPECT_EQ(kind.reason,
+            "unknown value 'luenberger'; valid values: preset, none, eso, acceleration")
+      << kind.what;
+}
+
+TEST(EstimationSections, GpsLatencyOutOfRange) {
+  const Rejection r = RejectionOf("name: e\nsensors:\n  gps_latency_s: 2\n");
+  ASSERT_TRUE(r.thrown);
+  EXPECT_EQ(r.line, 3);
+  EXPECT_EQ(r.key, "sensors.gps_latency_s");
+  EXPECT_EQ(r.reason, "2 must be in [0, 0.5]") << r.what;
+  EXPECT_TRUE(Parses("name: e\nsensors:\n  gps_latency_s: 0.5\n"));
+}
+
+// ω_o h ≤ 0.1 for the forward-Euler ESO (spec §10.1): 20 rad/s at 100 Hz is 0.2.
+TEST(EstimationSections, PositionBandwidthTooHighForTheOuterRate) {
+  const std::string file =
+      "name: e\ncontroller: dlsdf\nestimation:\n  observer:\n    position_bandwidth_radps: 20\n";
+  const Rejection r = RejectionOf(file);
+  ASSERT_TRUE(r.thrown);
+  EXPECT_EQ(r.key, "estimation.observer.position_bandwidth_radps") << r.what;
+  EXPECT_EQ(r.line, 5) << r.what;
+  EXPECT_EQ(r.reason.rfind("20: ", 0), 0u) << r.what;
+  EXPECT_NE(r.reason.find("omega*outer_dt_s = 0.2 "), std::string::npos) << r.what;
+  // 10 rad/s is exactly the limit; the check follows the observer that actually runs.
+  EXPECT_TRUE(
+      Parses("name: e\ncontroller: dlsdf\n"
+             "estimation: {observer: {position_bandwidth_radps: 10}}\n"));
+  EXPECT_TRUE(
+      Parses("name: e\ncontroller: dlsdf\n"
+             "estimation: {observer: {position_bandwidth_radps: 20, discretisation: "
+             "zoh}}\n"));
+  EXPECT_TRUE(
+      Parses("name: e\ncontroller: dlsdf\n"
+             "estimation: {observer: {position_bandwidth_radps: 20, kind: acceleration}}\n"));
+  EXPECT_TRUE(
+      Parses("name: e\ncontroller: fsmc\n"  // preset: no observer for fsmc
+             "estimation: {observer: {position_bandwidth_radps: 20}}\n"));
+  EXPECT_TRUE(
+      Parses("name: e\ncontroller: dlsdf\nrates: {outer_hz: 250}\n"
+             "estimation: {observer: {position_bandwidth_radps: 20}}\n"));
+}
+
+TEST(EstimationSections, AdaptationNeedsAnObserver) {
+  const std::string file = "name: e\ncontroller: {name: fsmc, adaptation: {enabled: true}}\n";
+  const Rejection r = RejectionOf(file);
+  ASSERT_TRUE(r.thrown);
+  EXPECT_EQ(r.key, "controller.adaptation.enabled") << r.what;
+  EXPECT_EQ(r.line, 2);
+  EXPECT_NE(r.reason.find("observer"), std::string::npos) << r.what;
+  EXPECT_TRUE(Parses(file + "estimation: {observer: {kind: eso}}\n"));
+  EXPECT_TRUE(Parses("name: e\ncontroller: {name: dlsdf, adaptation: {enabled: true}}\n"));
+  const Rejection none = RejectionOf(
+      "name: e\ncontroller: {name: dlsdf, adaptation: {enabled: true}}\n"
+      "estimation: {observer: {kind: none}}\n");
+  ASSERT_TRUE(none.thrown);
+  EXPECT_EQ(none.key, "controller.adaptation.enabled") << none.what;
+}
+
+TEST(EstimationSections, AdaptationKMinAboveAChannelGain) {
+  const Rejection r = RejectionOf(
+      "name: e\ncontroller: {name: dlsdf, x: {k: 0.05}, adaptation: {enabled: true}}\n");
+  ASSERT_TRUE(r.thrown);
+  EXPECT_EQ(r.key, "controller.x.k") << r.what;
+  const Rejection kappa =
+      RejectionOf("name: e\ncontroller:\n  name: dlsdf\n  adaptation:\n    kappa: -1\n");
+  ASSERT_TRUE(kappa.thrown);
+  EXPECT_EQ(kappa.key, "controller.adaptation.kappa") << kappa.what;
+  EXPECT_EQ(kappa.line, 5);
+}
+
+TEST(EstimationSections, LidarRateMustDivideTheOuterRate) {
+  const Rejection r = RejectionOf("name: e\nsensors: {lidar_enabled: true, lidar_hz: 30}\n");
+  ASSERT_TRUE(r.thrown);
+  EXPECT_EQ(r.key, "sensors.lidar_hz") << r.what;
+  EXPECT_EQ(r.line, 2);
+  EXPECT_EQ(r.reason.rfind("30 must divide rates.outer_hz = 100", 0), 0u) << r.what;
+  EXPECT_TRUE(Parses("name: e\nsensors: {lidar_enabled: true, lidar_hz: 25}\n"));
+  EXPECT_TRUE(Parses("name: e\nsensors: {lidar_enabled: false, lidar_hz: 30}\n"));
+}
+
+TEST(EstimationSections, OverridesOnTheShippedPaperScenario) {
+  const auto path = kScenarioDir / "s1-paper.yaml";
+  const ScenarioParams base = LoadScenarioFile(path);
+  EXPECT_EQ(base.estimation.observer.kind, ObserverChoice::kPreset);
+
+  const ScenarioParams eso = LoadScenarioFile(path, {"estimation.observer.kind=eso"});
+  EXPECT_EQ(eso.estimation.observer.kind, ObserverChoice::kEso);
+  EXPECT_EQ(eso.estimation.state_source, StateSource::kEstimator);
+
+  const ScenarioParams s = LoadScenarioFile(
+      path,
+      {"estimation.observer.kind=acceleration", "estimation.observer.accel_filter_radps=7",
+       "estimation.state_source=truth", "estimation.position_estimator.input=model",
+       "sensors.gps_latency_s=0.08", "sensors={noise_free: true, lidar_enabled: true}",
+       "paper_mode=true", "controller.adaptation.enabled=true", "controller.adaptation.kappa=3"});
+  EXPECT_EQ(s.estimation.observer.kind, ObserverChoice::kAcceleration);
+  EXPECT_EQ(s.estimation.observer.settings.accel_filter_radps, 7.0);
+  EXPECT_EQ(s.estimation.state_source, StateSource::kTruth);
+  EXPECT_EQ(s.estimation.position_estimator.input, AccelerationInput::kModel);
+  // The later whole-section override replaced the earlier latency.
+  EXPECT_EQ(s.sensors.gps_latency_s, 0.0);
+  EXPECT_TRUE(s.sensors.noise_free);
+  EXPECT_TRUE(s.sensors.lidar_enabled);
+  EXPECT_TRUE(s.paper_mode);
+  const auto& smc = std::get<SlidingModeParams>(s.controller);
+  EXPECT_TRUE(smc.adaptation.enabled);
+  EXPECT_EQ(smc.adaptation.kappa, 3.0);
+  EXPECT_EQ(std::get<PaperRandomParams>(s.disturbances[0]).start_s, 25.0);  // the file's rest
+
+  EXPECT_EQ(ErrorOf([&] { LoadScenarioFile(path, {"estimation.observer.kind=esx"}); }),
+            "--set: estimation.observer.kind: unknown value 'esx'; valid values: preset, none, "
+            "eso, acceleration");
+  EXPECT_EQ(ErrorOf([&] { LoadScenarioFile(path, {"sensors.gps_latency_s=0.6"}); }),
+            "--set: sensors.gps_latency_s: 0.6 must be in [0, 0.5]");
+  EXPECT_EQ(
+      ErrorOf([&] {
+        LoadScenarioFile(path, {"controller.name=fsmc", "controller.adaptation.enabled=true"});
+      }).rfind("--set: controller.adaptation.enabled: ", 0),
+      0u);
+}
+
+TEST(DumpScenarioYaml, SensorsEstimationAndAdaptationRoundTrip) {
+  ScenarioParams s;
+  SensorParams& sn = s.sensors;
+  sn.noise_free = true;
+  sn.gyro_sigma_radps = 0.1 + 0.2;
+  sn.gyro_bias_radps = Vec3(1e-3, -2e-3, 1.0 / 3.0);
+  sn.gyro_bias_walk_radps_per_sqrt_s = 1e-5;
+  sn.attitude_sigma_rad = 0.003;
+  sn.accel_sigma_mps2 = 0.07;
+  sn.accel_bias_mps2 = Vec3(0.05, -0.0, 0.02);
+  sn.accel_bias_walk_mps2_per_sqrt_s = 3e-4;
+  sn.accel_averaging = false;
+  sn.gps_sigma_m = Vec3(0.2, 0.25, 0.3);
+  sn.gps_latency_s = 0.08;
+  sn.lidar_enabled = true;
+  sn.lidar_sigma_m = 0.015;
+  sn.lidar_hz = 20.0;
+
+  EstimationParams& e = s.estimation;
+  e.state_source = StateSource::kTruth;
+  e.motor_model = false;
+  PositionEstimatorParams& pe = e.position_estimator;
+  pe.input = AccelerationInput::kModel;
+  pe.accel_sigma_mps2 = 0.06;
+  pe.accel_noise_scale = 2.5;
+  pe.gps_sigma_m = Vec3(0.11, 0.12, 0.17);
+  pe.altimeter_sigma_m = 0.025;
+  pe.initial_velocity_sigma_mps = 0.2;
+  pe.estimate_accel_bias = true;
+  pe.initial_accel_bias_sigma_mps2 = 0.15;
+  pe.accel_bias_walk_mps2_per_sqrt_s = 0.004;
+  e.observer.kind = ObserverChoice::kAcceleration;
+  e.observer.settings.position_bandwidth_radps = 3.5;
+  e.observer.settings.attitude_bandwidth_radps = 25.0;
+  e.observer.settings.accel_filter_radps = 6.0;
+  e.observer.settings.discretisation = EsoDiscretisation::kZoh;
+  s.paper_mode = true;
+
+  SlidingModeParams smc = DlsdfDefaults();
+  SlidingAdaptationParams& a = smc.adaptation;
+  a.enabled = true;
+  a.kappa = 2.5;
+  a.k_min_position = 0.2;
+  a.k_min_attitude = 0.7;
+  a.gamma_lambda = 0.4;
+  a.d_ref_position_mps2 = 1.5;
+  a.d_ref_attitude_radps2 = 6.0;
+  a.freeze_error_m = 0.3;
+  a.freeze_before_s = 12.0;
+  a.lambda_rate_limit = 0.75;
+  s.controller = smc;
+  ASSERT_TRUE(s.Validate().empty());
+
+  const std::string dump = DumpScenarioYaml(s);
+  for (const char* section :
+       {"\nsensors:\n", "\nestimation:\n", "\n  observer:\n", "\n  position_estimator:\n",
+        "\n  adaptation:\n", "\npaper_mode: true"}) {
+    EXPECT_NE(dump.find(section), std::string::npos) << section;
+  }
+  const ScenarioParams r = RoundTrip(s);
+  EXPECT_EQ(DumpScenarioYaml(r), dump);
+
+  const SensorParams& rs = r.sensors;
+  EXPECT_EQ(rs.noise_free, sn.noise_free);
+  EXPECT_EQ(rs.gyro_sigma_radps, sn.gyro_sigma_radps);
+  EXPECT_EQ(rs.gyro_bias_radps, sn.gyro_bias_radps);
+  EXPECT_EQ(rs.gyro_bias_walk_radps_per_sqrt_s, sn.gyro_bias_walk_radps_per_sqrt_s);
+  EXPECT_EQ(rs.attitude_sigma_rad, sn.attitude_sigma_rad);
+  EXPECT_EQ(rs.accel_sigma_mps2, sn.accel_sigma_mps2);
+  EXPECT_EQ(rs.accel_bias_mps2, sn.accel_bias_mps2);
+  EXPECT_TRUE(std::signbit(rs.accel_bias_mps2[1]));
+  EXPECT_EQ(rs.accel_bias_walk_mps2_per_sqrt_s, sn.accel_bias_walk_mps2_per_sqrt_s);
+  EXPECT_EQ(rs.accel_averaging, sn.accel_averaging);
+  EXPECT_EQ(rs.gps_sigma_m, sn.gps_sigma_m);
+  EXPECT_EQ(rs.gps_latency_s, sn.gps_latency_s);
+  EXPECT_EQ(rs.lidar_enabled, sn.lidar_enabled);
+  EXPECT_EQ(rs.lidar_sigma_m, sn.lidar_sigma_m);
+  EXPECT_EQ(rs.lidar_hz, sn.lidar_hz);
+
+  const EstimationParams& re = r.estimation;
+  EXPECT_EQ(re.state_source, e.state_source);
+  EXPECT_EQ(re.motor_model, e.motor_model);
+  const PositionEstimatorParams& rpe = re.position_estimator;
+  EXPECT_EQ(rpe.input, pe.input);
+  EXPECT_EQ(rpe.accel_sigma_mps2, pe.accel_sigma_mps2);
+  EXPECT_EQ(rpe.accel_noise_scale, pe.accel_noise_scale);
+  EXPECT_EQ(rpe.gps_sigma_m, pe.gps_sigma_m);
+  EXPECT_EQ(rpe.altimeter_sigma_m, pe.altimeter_sigma_m);
+  EXPECT_EQ(rpe.initial_velocity_sigma_mps, pe.initial_velocity_sigma_mps);
+  EXPECT_EQ(rpe.estimate_accel_bias, pe.estimate_accel_bias);
+  EXPECT_EQ(rpe.initial_accel_bias_sigma_mps2, pe.initial_accel_bias_sigma_mps2);
+  EXPECT_EQ(rpe.accel_bias_walk_mps2_per_sqrt_s, pe.accel_bias_walk_mps2_per_sqrt_s);
+  EXPECT_EQ(re.observer.kind, e.observer.kind);
+  EXPECT_EQ(re.observer.settings.position_bandwidth_radps,
+            e.observer.settings.position_bandwidth_radps);
+  EXPECT_EQ(re.observer.settings.attitude_bandwidth_radps,
+            e.observer.settings.attitude_bandwidth_radps);
+  EXPECT_EQ(re.observer.settings.accel_filter_radps, e.observer.settings.accel_filter_radps);
+  EXPECT_EQ(re.observer.settings.discretisation, e.observer.settings.discretisation);
+  EXPECT_EQ(r.paper_mode, s.paper_mode);
+
+  ASSERT_TRUE(std::holds_alternative<SlidingModeParams>(r.controller));
+  const SlidingAdaptationParams& ra = std::get<SlidingModeParams>(r.controller).adaptation;
+  EXPECT_EQ(ra.enabled, a.enabled);
+  EXPECT_EQ(ra.kappa, a.kappa);
+  EXPECT_EQ(ra.k_min_position, a.k_min_position);
+  EXPECT_EQ(ra.k_min_attitude, a.k_min_attitude);
+  EXPECT_EQ(ra.gamma_lambda, a.gamma_lambda);
+  EXPECT_EQ(ra.d_ref_position_mps2, a.d_ref_position_mps2);
+  EXPECT_EQ(ra.d_ref_attitude_radps2, a.d_ref_attitude_radps2);
+  EXPECT_EQ(ra.freeze_error_m, a.freeze_error_m);
+  EXPECT_EQ(ra.freeze_before_s, a.freeze_before_s);
+  EXPECT_EQ(ra.lambda_rate_limit, a.lambda_rate_limit);
+
+  // Every other enum value survives too.
+  ScenarioParams t;
+  t.estimation.observer.kind = ObserverChoice::kNone;
+  EXPECT_EQ(RoundTrip(t).estimation.observer.kind, ObserverChoice::kNone);
+  t.estimation.observer.kind = ObserverChoice::kEso;
+  EXPECT_EQ(RoundTrip(t).estimation.observer.kind, ObserverChoice::kEso);
 }
 
 }  // namespace

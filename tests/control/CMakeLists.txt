@@ -1,5 +1,5 @@
 rotorlab_add_test(test_control SOURCES controller_contract_test.cc pd_controller_test.cc
-                  DEPS control LABELS unit)
+                  sliding_adaptation_test.cc DEPS control LABELS unit)
 # Sliding-mode laws and cascade (spec §6, §7, §8; tests T-C1, T-C4, T-C5, T-C8).
 rotorlab_add_test(test_control_sliding
   SOURCES sliding_law_test.cc tanh_mapping_test.cc command_filter_test.cc
