@@ -18,7 +18,7 @@ build: configure
 # The main job on its embedded default scenario: the helix with the paper's random disturbance.
 run: build
 	@mkdir -p results
-	$(BUILD_DIR)/bin/rotorlab simulate scenarios/s1-paper.yaml --out results/s1-paper
+	$(BUILD_DIR)/bin/rotorlab reproduce --overwrite --out results
 
 test: build
 	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)

@@ -10,10 +10,14 @@ if(GIT_FOUND)
     set(ROTORLAB_GIT_DESCRIBE "unknown")
   endif()
 endif()
+# The flags of this build, for the experiment manifest (what compiled the numbers).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _rotorlab_build_type)
+set(ROTORLAB_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_rotorlab_build_type}} -std=c++20")
+string(STRIP "${ROTORLAB_CXX_FLAGS}" ROTORLAB_CXX_FLAGS)
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/rotorlab_version.h @ONLY)
 
 add_executable(rotorlab main.cc cmd_list.cc cmd_validate.cc cmd_simulate.cc cmd_analyze.cc
-                        cmd_export_fll.cc)
+                        cmd_export_fll.cc cmd_run.cc progress.cc)
 target_include_directories(rotorlab PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated
                                             ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotorlab PRIVATE rotorlab::sim rotorlab::experiment rotorlab::config rotorlab::io CLI11::CLI11)

@@ -1,10 +1,13 @@
-// `rotorlab list [airframes|trajectories|disturbances|controllers]`
+// `rotorlab list [airframes|trajectories|disturbances|controllers|scenarios|experiments]`
 #include <string>
 
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "rotorlab/config/builtin.h"
+#include "rotorlab/config/experiment_reader.h"
 #include "rotorlab/config/registry.h"
+#include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/dynamics/quadrotor_params.h"
 
@@ -16,20 +19,39 @@ void PrintSection(std::string_view title, const auto& rows) {
   for (const auto& row : rows) fmt::print("  {:<22} {}\n", row.name, row.description);
 }
 
+// The shipped scenarios and experiments with the description their file gives.
+void PrintBuiltins() {
+  fmt::print("scenarios:\n");
+  for (const BuiltinText& b : BuiltinScenarios()) {
+    const ScenarioParams s = ParseScenario(b.yaml, fmt::format("builtin:{}", b.name));
+    fmt::print("  {:<22} {}\n", b.name, s.description);
+  }
+  fmt::print("experiments:\n");
+  for (const BuiltinText& b : BuiltinExperiments()) {
+    const ExperimentPlan plan = LoadBuiltinExperiment(b.name);
+    fmt::print("  {:<22} {} ({} groups x {} seeds)\n", b.name, plan.description,
+               plan.groups.size(), plan.seeds.size());
+  }
+}
+
 }  // namespace
 
 void RegisterList(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("list", "List the registered airframes, trajectories, "
-                                         "disturbances and controllers");
+                                         "disturbances, controllers and the shipped scenarios "
+                                         "and experiments");
   auto what = std::make_shared<std::string>();
-  cmd->add_option("what", *what, "airframes | trajectories | disturbances | controllers")
-      ->check(CLI::IsMember({"airframes", "trajectories", "disturbances", "controllers"}));
+  cmd->add_option("what", *what,
+                  "airframes | trajectories | disturbances | controllers | scenarios | experiments")
+      ->check(CLI::IsMember({"airframes", "trajectories", "disturbances", "controllers",
+                             "scenarios", "experiments"}));
   cmd->callback([what, &exit_code] {
     const bool all = what->empty();
     if (all || *what == "airframes") PrintSection("airframes", AirframePresets());
     if (all || *what == "trajectories") PrintSection("trajectories", TrajectoryKinds());
     if (all || *what == "disturbances") PrintSection("disturbances", DisturbanceKinds());
     if (all || *what == "controllers") PrintSection("controllers", ControllerRegistry());
+    if (all || *what == "scenarios" || *what == "experiments") PrintBuiltins();
     exit_code = kExitOk;
   });
 }

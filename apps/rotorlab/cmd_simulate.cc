@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "rotorlab/config/builtin.h"
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/experiment/run_scoring.h"
@@ -89,10 +90,26 @@ nlohmann::json SummaryJson(const ScenarioParams& s, const SimResult& r,
 
 }  // namespace
 
+namespace {
+
+// A scenario file, or the name of a shipped scenario (`rotorlab list scenarios`) when no file of
+// that name exists.
+ScenarioParams LoadScenarioSource(const std::string& source,
+                                  const std::vector<std::string>& overrides) {
+  if (!std::filesystem::exists(source)) {
+    if (const BuiltinText* builtin = FindBuiltinScenario(source)) {
+      return ParseScenario(builtin->yaml, fmt::format("builtin:{}", builtin->name), overrides);
+    }
+  }
+  return LoadScenarioFile(source, overrides);
+}
+
+}  // namespace
+
 ScenarioParams LoadScenarioWithController(const std::string& file, const std::string& controller,
                                           const std::vector<std::string>& overrides) {
-  if (controller.empty() || ControllerName(LoadScenarioFile(file).controller) == controller) {
-    return LoadScenarioFile(file, overrides);
+  if (controller.empty() || ControllerName(LoadScenarioSource(file, {}).controller) == controller) {
+    return LoadScenarioSource(file, overrides);
   }
   if (FindController(controller) == nullptr) {
     std::string names;
@@ -105,13 +122,15 @@ ScenarioParams LoadScenarioWithController(const std::string& file, const std::st
   // A different controller starts from its own defaults; --set may then tune it.
   std::vector<std::string> all = {fmt::format("controller={{name: {}}}", controller)};
   all.insert(all.end(), overrides.begin(), overrides.end());
-  return LoadScenarioFile(file, all);
+  return LoadScenarioSource(file, all);
 }
 
 void RegisterSimulate(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand("simulate", "Run one scenario; write log.csv and summary.json");
-  cmd->add_option("scenario", opt->scenario, "scenario YAML file")->required();
+  cmd->add_option("scenario", opt->scenario,
+                  "scenario YAML file, or a shipped scenario's name (rotorlab list scenarios)")
+      ->required();
   cmd->add_option("--controller", opt->controller,
                   "controller name (see `rotorlab list controllers`)");
   cmd->add_option("--seed", opt->seed, "override the scenario's seed");

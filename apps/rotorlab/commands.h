@@ -20,6 +20,8 @@ void RegisterValidate(CLI::App& app, int& exit_code);
 void RegisterSimulate(CLI::App& app, int& exit_code);
 void RegisterAnalyze(CLI::App& app, int& exit_code);
 void RegisterExportFll(CLI::App& app, int& exit_code);
+void RegisterRun(CLI::App& app, int& exit_code);
+void RegisterReproduce(CLI::App& app, int& exit_code);
 
 // Loads a scenario with --set overrides, switching to `controller` (with its defaults) when it
 // names a different controller than the file. Throws ConfigError for bad input.

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   rotorlab::cli::RegisterSimulate(app, exit_code);
   rotorlab::cli::RegisterAnalyze(app, exit_code);
   rotorlab::cli::RegisterExportFll(app, exit_code);
+  rotorlab::cli::RegisterRun(app, exit_code);
+  rotorlab::cli::RegisterReproduce(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

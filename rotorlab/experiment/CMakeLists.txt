@@ -1,4 +1,7 @@
-# Experiments (spec §14, §15): how a scenario's run is scored. Depends on sim and metrics.
+# Experiments (spec §14, §15): scoring a scenario's run, executing a plan of runs on a thread pool,
+# statistics across seeds. Depends on sim and metrics; no file I/O (the edge writes the results).
+find_package(Threads REQUIRED)
 rotorlab_add_module(experiment
-  SOURCES run_scoring.cc
-  DEPS core trajectory disturbance sim metrics)
+  SOURCES run_scoring.cc runner.cc statistics.cc summary.cc
+  DEPS core trajectory disturbance sim metrics
+  PUBLIC_LIBS Threads::Threads)

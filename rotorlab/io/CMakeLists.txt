@@ -1,5 +1,5 @@
-# Edge module: atomic file writes, the log CSV writer and JSON helpers.
+# Edge module: atomic file writes, the log CSV writer, JSON helpers and the experiment result files.
 rotorlab_add_module(io
-  SOURCES file_writer.cc csv_writer.cc
-  DEPS core
+  SOURCES file_writer.cc csv_writer.cc experiment_writer.cc
+  DEPS core experiment
   PUBLIC_LIBS nlohmann_json::nlohmann_json fmt::fmt)

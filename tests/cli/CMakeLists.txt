@@ -2,3 +2,7 @@
 rotorlab_add_test(test_cli SOURCES cli_test.cc DEPS core LABELS integration)
 target_compile_definitions(test_cli PRIVATE ROTORLAB_CLI="$<TARGET_FILE:rotorlab>")
 add_dependencies(test_cli rotorlab)
+# `rotorlab run` / `reproduce`: outputs, --jobs determinism, interrupt + --resume, bad input.
+rotorlab_add_test(test_cli_experiment SOURCES experiment_cli_test.cc DEPS core LABELS integration)
+target_compile_definitions(test_cli_experiment PRIVATE ROTORLAB_CLI="$<TARGET_FILE:rotorlab>")
+add_dependencies(test_cli_experiment rotorlab)

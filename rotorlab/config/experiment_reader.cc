@@ -1,0 +1,839 @@
+// Experiment file -> ExperimentPlan (docs/experiment-format.md). The file is read into label
+// definitions and studies first; then every (scenario, controller) group is resolved once through
+// the scenario reader (which validates it) and copied per seed. A scenario-reader error is rethrown
+// against the experiment entry that caused it, so the user is sent to the line they wrote.
+
+#include "rotorlab/config/experiment_reader.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rotorlab/config/builtin.h"
+#include "rotorlab/config/scenario_reader.h"
+#include "rotorlab/control/controller_registry.h"
+
+namespace rotorlab {
+namespace {
+
+// ---- the format's keys (also the "valid keys" of the error messages) ----
+
+constexpr std::string_view kTopKeys[] = {"name", "description", "seeds",       "baseline",
+                                         "set",  "scenarios",   "controllers", "studies"};
+constexpr std::string_view kSeedRangeKeys[] = {"first", "count"};
+constexpr std::string_view kScenarioEntryKeys[] = {"builtin", "file", "label", "set"};
+constexpr std::string_view kControllerEntryKeys[] = {"label", "controller", "set"};
+constexpr std::string_view kStudyKeys[] = {"name", "title", "scenarios", "controllers"};
+
+constexpr ExperimentKeySection kKeySections[] = {
+    {"at the top level", kTopKeys},
+    {"in seeds", kSeedRangeKeys},
+    {"in a scenario entry", kScenarioEntryKeys},
+    {"in a controller entry", kControllerEntryKeys},
+    {"in a study", kStudyKeys},
+};
+
+// A run count this large is a typo, not an experiment; refusing it early avoids allocating it.
+constexpr std::uint64_t kMaxSeedCount = 100000;
+
+constexpr std::string_view kOverrideSource = "--set";  // the scenario reader's name for overrides
+
+// ---- small helpers ----
+
+std::string JoinKey(std::string_view path, std::string_view name) {
+  if (path.empty()) return std::string(name);
+  return fmt::format("{}.{}", path, name);
+}
+
+std::string IndexKey(std::string_view path, std::size_t index) {
+  return fmt::format("{}[{}]", path, index);
+}
+
+template <class Names>
+std::string JoinNames(const Names& names) {
+  std::string out;
+  for (const auto& name : names) {
+    if (!out.empty()) out += ", ";
+    out += name;
+  }
+  return out;
+}
+
+std::string Describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+      return "null";
+    case YAML::NodeType::Scalar:
+      return fmt::format("'{}'", node.Scalar());
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Undefined:
+      break;
+  }
+  return "nothing";
+}
+
+int LineOf(const YAML::Node& node) {
+  return node.Mark().is_null() ? 0 : node.Mark().line + 1;
+}
+
+// True when `key` is `prefix` or lies under it ("a.b" and "a[0]" lie under "a").
+bool IsUnder(std::string_view key, std::string_view prefix) {
+  if (prefix.empty() || !key.starts_with(prefix)) return false;
+  if (key.size() == prefix.size()) return true;
+  const char next = key[prefix.size()];
+  return next == '.' || next == '[';
+}
+
+// The scenario reader's canonical form of an override key ("a.0.b" and "a[0].b" -> "a[0].b"),
+// which is how it names the key in its errors.
+std::string CanonicalOverrideKey(std::string_view key) {
+  std::string out;
+  std::size_t start = 0;
+  while (start <= key.size()) {
+    std::size_t end = key.find_first_of(".[", start);
+    if (end == std::string_view::npos) end = key.size();
+    std::string_view part = key.substr(start, end - start);
+    if (!part.empty() && part.back() == ']') part.remove_suffix(1);
+    const bool index = !part.empty() && std::all_of(part.begin(), part.end(),
+                                                    [](char c) { return c >= '0' && c <= '9'; });
+    out = index ? fmt::format("{}[{}]", out, part) : JoinKey(out, part);
+    start = end + 1;
+  }
+  return out;
+}
+
+// Labels and names end up in output folder names, so they are kept to a portable set.
+bool IsValidLabel(std::string_view label) {
+  if (label.empty()) return false;
+  auto alnum = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+  };
+  if (!alnum(label[0])) return false;
+  return std::all_of(label.begin(), label.end(),
+                     [&](char c) { return alnum(c) || c == '.' || c == '_' || c == '-'; });
+}
+
+std::string BuiltinScenarioList() {
+  std::vector<std::string_view> names;
+  for (const auto& entry : BuiltinScenarios()) names.push_back(entry.name);
+  return JoinNames(names);
+}
+
+std::string ControllerList() {
+  std::vector<std::string_view> names;
+  for (const auto& entry : ControllerRegistry()) names.push_back(entry.name);
+  return JoinNames(names);
+}
+
+// FNV-1a, 64 bit: stable across platforms and runs (std::hash is neither).
+class Fnv1a64 {
+ public:
+  // Length-prefixed, so ("ab", "c") and ("a", "bc") differ.
+  void Add(std::string_view text) {
+    AddBytes(fmt::format("{}:", text.size()));
+    AddBytes(text);
+  }
+  std::string Hex() const { return fmt::format("{:016x}", state_); }
+
+ private:
+  void AddBytes(std::string_view bytes) {
+    for (const char c : bytes) {
+      state_ ^= static_cast<unsigned char>(c);
+      state_ *= 0x100000001b3ULL;
+    }
+  }
+  std::uint64_t state_ = 0xcbf29ce484222325ULL;
+};
+
+// ---- what the file defines ----
+
+// A place in the experiment file: its line and the entry's path ("studies[1].controllers[0]").
+struct Origin {
+  int line = 0;
+  std::string key;
+};
+
+struct Override {
+  std::string text;  // "dotted.key=value"
+  Origin origin;
+  bool from_cli = false;  // ExperimentLoadOptions::overrides
+};
+
+struct ScenarioDef {
+  std::string label;
+  bool builtin = true;
+  std::string ref;  // the built-in name, or the file's path (relative to the working directory)
+  std::vector<Override> set;
+  Origin origin;      // the entry
+  Origin ref_origin;  // its `builtin` / `file` (the entry itself for the scalar form)
+
+  bool SameAs(const ScenarioDef& o) const {
+    return builtin == o.builtin && ref == o.ref && SameSets(set, o.set);
+  }
+  static bool SameSets(const std::vector<Override>& a, const std::vector<Override>& b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                      [](const Override& x, const Override& y) { return x.text == y.text; });
+  }
+};
+
+struct ControllerDef {
+  std::string label;
+  std::optional<std::string> controller;  // a registry name; absent: the scenario's own
+  std::vector<Override> set;
+  Origin origin;
+  Origin controller_origin;
+
+  bool SameAs(const ControllerDef& o) const {
+    return controller == o.controller && ScenarioDef::SameSets(set, o.set);
+  }
+};
+
+struct Entry {
+  std::string name;
+  YAML::Node key;
+  YAML::Node value;
+};
+
+class ExperimentReader {
+ public:
+  ExperimentReader(std::string source, std::filesystem::path base_dir,
+                   const ExperimentLoadOptions& options)
+      : source_(std::move(source)), base_dir_(std::move(base_dir)), options_(options) {}
+
+  ExperimentPlan Read(const YAML::Node& root) {
+    const std::vector<Entry> top = MapEntries(root, "", kTopKeys, "at the top level");
+    const Entry* name = FindEntry(top, "name");
+    if (name == nullptr) Fail(Origin{LineOf(root), ""}, "missing required key 'name'");
+    plan_.name = ReadLabel(name->value, "name", "name");
+    if (const Entry* e = FindEntry(top, "description")) {
+      plan_.description = ReadString(e->value, "description");
+    }
+    plan_.seeds = {1};
+    if (const Entry* e = FindEntry(top, "seeds")) plan_.seeds = ReadSeeds(e->value);
+    if (const Entry* e = FindEntry(top, "set")) common_set_ = ReadSet(e->value, "set");
+
+    const Entry* studies = FindEntry(top, "studies");
+    const Entry* scenarios = FindEntry(top, "scenarios");
+    const Entry* controllers = FindEntry(top, "controllers");
+    if (studies != nullptr) {
+      if (scenarios != nullptr || controllers != nullptr) {
+        const Entry* other = scenarios != nullptr ? scenarios : controllers;
+        Fail(Origin{LineOf(other->key), other->name},
+             "give either 'studies' or top-level 'scenarios' and 'controllers', not both");
+      }
+      ReadStudies(studies->value);
+    } else {
+      if (scenarios == nullptr || controllers == nullptr) {
+        Fail(Origin{LineOf(root), ""},
+             fmt::format("missing required key '{}' (or give 'studies')",
+                         scenarios == nullptr ? "scenarios" : "controllers"));
+      }
+      ExperimentStudy study;
+      study.name = plan_.name;
+      study.title = plan_.description.empty() ? plan_.name : plan_.description;
+      study.scenarios = ReadScenarioList(scenarios->value, "scenarios");
+      study.controllers = ReadControllerList(controllers->value, "controllers");
+      plan_.studies.push_back(std::move(study));
+    }
+
+    if (const Entry* e = FindEntry(top, "baseline")) {
+      const std::string baseline = ReadString(e->value, "baseline");
+      if (!controllers_.contains(baseline)) {
+        std::vector<std::string_view> labels;
+        for (const auto& study : plan_.studies) {
+          for (const auto& label : study.controllers) {
+            if (std::find(labels.begin(), labels.end(), label) == labels.end()) {
+              labels.push_back(label);
+            }
+          }
+        }
+        Fail(Origin{LineOf(e->value), "baseline"},
+             fmt::format("'{}' is not a controller label of this experiment; labels: {}", baseline,
+                         JoinNames(labels)));
+      }
+      plan_.baseline = baseline;
+    }
+
+    if (options_.seed_count) {
+      const int n = *options_.seed_count;
+      if (n < 1 || static_cast<std::uint64_t>(n) > kMaxSeedCount) {
+        throw ConfigError("--seeds", 0, "", fmt::format("{} must be in [1, {}]", n, kMaxSeedCount));
+      }
+      plan_.seeds.clear();
+      for (int s = 1; s <= n; ++s) plan_.seeds.push_back(static_cast<std::uint64_t>(s));
+    }
+
+    BuildGroupsAndRuns();
+    return std::move(plan_);
+  }
+
+ private:
+  // ---- errors ----
+
+  [[noreturn]] void Fail(const Origin& where, std::string reason) const {
+    throw ConfigError(source_, where.line, where.key, std::move(reason));
+  }
+
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& key, std::string reason) const {
+    Fail(Origin{LineOf(node), key}, std::move(reason));
+  }
+
+  // ---- YAML structure ----
+
+  // The entries of a mapping in file order; every key must be one of `valid`, and unique
+  // (yaml-cpp keeps duplicates; silently taking one would hide a typo).
+  std::vector<Entry> MapEntries(const YAML::Node& map, const std::string& path,
+                                std::span<const std::string_view> valid,
+                                std::string_view what) const {
+    std::vector<Entry> out;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      if (!it->first.IsScalar()) {
+        Fail(it->first, path, fmt::format("keys must be plain names, got {}", Describe(it->first)));
+      }
+      const std::string& name = it->first.Scalar();
+      const std::string key = JoinKey(path, name);
+      if (std::find(valid.begin(), valid.end(), name) == valid.end()) {
+        Fail(it->first, key, fmt::format("unknown key; valid keys {}: {}", what, JoinNames(valid)));
+      }
+      for (const Entry& seen : out) {
+        if (seen.name == name) {
+          Fail(it->first, key,
+               fmt::format("duplicate key (first given on line {})", LineOf(seen.key)));
+        }
+      }
+      out.push_back(Entry{name, it->first, it->second});
+    }
+    return out;
+  }
+
+  static const Entry* FindEntry(const std::vector<Entry>& entries, std::string_view name) {
+    for (const Entry& e : entries) {
+      if (e.name == name) return &e;
+    }
+    return nullptr;
+  }
+
+  std::string ReadString(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) Fail(node, key, fmt::format("expected a string, got {}", Describe(node)));
+    return node.Scalar();
+  }
+
+  std::string ReadLabel(const YAML::Node& node, const std::string& key,
+                        std::string_view what) const {
+    std::string label = ReadString(node, key);
+    if (!IsValidLabel(label)) {
+      Fail(node, key,
+           fmt::format("{} '{}' must be letters, digits, '.', '_' or '-', starting with a letter "
+                       "or digit",
+                       what, label));
+    }
+    return label;
+  }
+
+  // A positive integer: plain digits, not quoted (quoted text is never a number, as in scenarios).
+  std::uint64_t ReadPositive(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) {
+      Fail(node, key, fmt::format("expected a positive integer, got {}", Describe(node)));
+    }
+    std::string_view text = node.Scalar();
+    if (!text.empty() && text[0] == '+') text.remove_prefix(1);
+    std::uint64_t value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    const bool negative = !text.empty() && text[0] == '-';
+    if (ec == std::errc::result_out_of_range) {
+      Fail(node, key, fmt::format("integer {} out of range", node.Scalar()));
+    }
+    if (negative || node.Tag() == "!" || ec != std::errc{} || end != text.data() + text.size()) {
+      Fail(node, key, fmt::format("expected a positive integer, got {}", Describe(node)));
+    }
+    if (value == 0) Fail(node, key, "must be a positive integer, got 0");
+    return value;
+  }
+
+  std::vector<std::uint64_t> ReadSeeds(const YAML::Node& node) const {
+    std::vector<std::uint64_t> seeds;
+    if (node.IsSequence()) {
+      if (node.size() == 0) Fail(node, "seeds", "must not be empty");
+      std::set<std::uint64_t> seen;
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        const std::string key = IndexKey("seeds", i);
+        const std::uint64_t seed = ReadPositive(node[i], key);
+        if (!seen.insert(seed).second) {
+          Fail(node[i], key, fmt::format("seed {} is listed twice", seed));
+        }
+        seeds.push_back(seed);
+      }
+      return seeds;
+    }
+    if (!node.IsMap()) {
+      Fail(node, "seeds",
+           fmt::format("expected a list of seeds or {{first, count}}, got {}", Describe(node)));
+    }
+    const std::vector<Entry> entries = MapEntries(node, "seeds", kSeedRangeKeys, "in seeds");
+    std::uint64_t first = 1;
+    if (const Entry* e = FindEntry(entries, "first")) first = ReadPositive(e->value, "seeds.first");
+    const Entry* count_entry = FindEntry(entries, "count");
+    if (count_entry == nullptr) Fail(node, "seeds", "missing required key 'count'");
+    const std::uint64_t count = ReadPositive(count_entry->value, "seeds.count");
+    if (count > kMaxSeedCount) {
+      Fail(count_entry->value, "seeds.count",
+           fmt::format("{} must be in [1, {}]", count, kMaxSeedCount));
+    }
+    if (first > std::numeric_limits<std::uint64_t>::max() - (count - 1)) {
+      Fail(count_entry->value, "seeds.count", "first + count - 1 overflows a 64-bit seed");
+    }
+    for (std::uint64_t i = 0; i < count; ++i) seeds.push_back(first + i);
+    return seeds;
+  }
+
+  // A list of "dotted.key=value" overrides. The text is checked here (shape and YAML value) so a
+  // malformed one is reported at its own line; the key itself is checked when the runs load.
+  std::vector<Override> ReadSet(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsSequence()) {
+      Fail(node, key,
+           fmt::format("expected a list of dotted.key=value overrides, got {}", Describe(node)));
+    }
+    std::vector<Override> out;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string item_key = IndexKey(key, i);
+      const YAML::Node item = node[i];
+      if (!item.IsScalar()) {
+        Fail(item, item_key,
+             fmt::format("expected a dotted.key=value string, got {} (quote it: \"key=[1, 2]\")",
+                         Describe(item)));
+      }
+      const std::string& text = item.Scalar();
+      const std::size_t eq = text.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        Fail(item, item_key,
+             fmt::format("'{}': expected dotted.key=value (e.g. horizon_s=60)", text));
+      }
+      try {
+        YAML::Load(text.substr(eq + 1));
+      } catch (const YAML::Exception& e) {
+        Fail(item, item_key, fmt::format("'{}': YAML syntax error in the value: {}", text, e.msg));
+      }
+      out.push_back(Override{text, Origin{LineOf(item), item_key}, false});
+    }
+    return out;
+  }
+
+  void RequireList(const YAML::Node& node, const std::string& key, std::string_view what) const {
+    if (!node.IsSequence()) {
+      Fail(node, key, fmt::format("expected a list of {}, got {}", what, Describe(node)));
+    }
+    if (node.size() == 0) Fail(node, key, "must not be empty");
+  }
+
+  // ---- scenarios ----
+
+  std::vector<std::string> ReadScenarioList(const YAML::Node& node, const std::string& key) {
+    RequireList(node, key, "scenarios");
+    std::vector<std::string> labels;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string item_key = IndexKey(key, i);
+      const std::string label = ReadScenarioEntry(node[i], item_key);
+      if (std::find(labels.begin(), labels.end(), label) != labels.end()) {
+        Fail(node[i], item_key, fmt::format("scenario '{}' is listed twice in this study", label));
+      }
+      labels.push_back(label);
+    }
+    return labels;
+  }
+
+  // Defines (or refers to) one scenario label; returns the label.
+  std::string ReadScenarioEntry(const YAML::Node& node, const std::string& key) {
+    ScenarioDef def;
+    def.origin = Origin{LineOf(node), key};
+    if (node.IsScalar()) {
+      const std::string& name = node.Scalar();
+      if (FindBuiltinScenario(name) == nullptr) {
+        // Not a built-in: a label defined by an earlier entry (a file, say) may be reused by name.
+        if (scenarios_.contains(name)) return name;
+        Fail(node, key,
+             fmt::format("unknown built-in scenario '{}'; built-in scenarios: {} (or give "
+                         "{{file: PATH}})",
+                         name, BuiltinScenarioList()));
+      }
+      def.label = name;
+      def.ref = name;
+      def.ref_origin = def.origin;
+    } else if (node.IsMap()) {
+      const std::vector<Entry> entries =
+          MapEntries(node, key, kScenarioEntryKeys, "in a scenario entry");
+      const Entry* builtin = FindEntry(entries, "builtin");
+      const Entry* file = FindEntry(entries, "file");
+      if ((builtin == nullptr) == (file == nullptr)) {
+        Fail(node, key, "a scenario entry needs exactly one of 'builtin' and 'file'");
+      }
+      if (builtin != nullptr) {
+        const std::string bkey = JoinKey(key, "builtin");
+        def.ref = ReadString(builtin->value, bkey);
+        def.ref_origin = Origin{LineOf(builtin->value), bkey};
+        if (FindBuiltinScenario(def.ref) == nullptr) {
+          Fail(def.ref_origin, fmt::format("unknown built-in scenario '{}'; built-in scenarios: {}",
+                                           def.ref, BuiltinScenarioList()));
+        }
+        def.label = def.ref;
+      } else {
+        const std::string fkey = JoinKey(key, "file");
+        const std::string text = ReadString(file->value, fkey);
+        if (text.empty()) Fail(file->value, fkey, "must not be empty");
+        def.builtin = false;
+        def.ref = (base_dir_ / text).lexically_normal().string();
+        def.ref_origin = Origin{LineOf(file->value), fkey};
+        def.label = std::filesystem::path(text).stem().string();
+      }
+      if (const Entry* e = FindEntry(entries, "label")) {
+        def.label = ReadLabel(e->value, JoinKey(key, "label"), "label");
+      } else if (!IsValidLabel(def.label)) {
+        Fail(node, key,
+             fmt::format("'{}' does not make a label (letters, digits, '.', '_', '-'); give a "
+                         "'label'",
+                         def.label));
+      }
+      if (const Entry* e = FindEntry(entries, "set"))
+        def.set = ReadSet(e->value, JoinKey(key, "set"));
+    } else {
+      Fail(node, key,
+           fmt::format("expected a built-in scenario name or a mapping with 'builtin' or 'file', "
+                       "got {}",
+                       Describe(node)));
+    }
+    return Define(scenarios_, std::move(def), "scenario");
+  }
+
+  // ---- controllers ----
+
+  std::vector<std::string> ReadControllerList(const YAML::Node& node, const std::string& key) {
+    RequireList(node, key, "controllers");
+    std::vector<std::string> labels;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string item_key = IndexKey(key, i);
+      const std::string label = ReadControllerEntry(node[i], item_key);
+      if (std::find(labels.begin(), labels.end(), label) != labels.end()) {
+        Fail(node[i], item_key,
+             fmt::format("controller '{}' is listed twice in this study", label));
+      }
+      labels.push_back(label);
+    }
+    return labels;
+  }
+
+  std::string ReadControllerEntry(const YAML::Node& node, const std::string& key) {
+    ControllerDef def;
+    def.origin = Origin{LineOf(node), key};
+    if (node.IsScalar()) {
+      const std::string& name = node.Scalar();
+      if (FindController(name) == nullptr) {
+        if (controllers_.contains(name)) return name;  // a label an earlier entry defined
+        Fail(node, key,
+             fmt::format("unknown controller '{}'; valid names: {}", name, ControllerList()));
+      }
+      def.label = name;
+      def.controller = name;
+      def.controller_origin = def.origin;
+    } else if (node.IsMap()) {
+      const std::vector<Entry> entries =
+          MapEntries(node, key, kControllerEntryKeys, "in a controller entry");
+      if (const Entry* e = FindEntry(entries, "controller")) {
+        const std::string ckey = JoinKey(key, "controller");
+        const std::string name = ReadString(e->value, ckey);
+        if (FindController(name) == nullptr) {
+          Fail(e->value, ckey,
+               fmt::format("unknown controller '{}'; valid names: {}", name, ControllerList()));
+        }
+        def.controller = name;
+        def.controller_origin = Origin{LineOf(e->value), ckey};
+        def.label = name;
+      }
+      if (const Entry* e = FindEntry(entries, "label")) {
+        def.label = ReadLabel(e->value, JoinKey(key, "label"), "label");
+      } else if (!def.controller) {
+        Fail(node, key, "missing required key 'label' (or 'controller')");
+      }
+      if (const Entry* e = FindEntry(entries, "set"))
+        def.set = ReadSet(e->value, JoinKey(key, "set"));
+    } else {
+      Fail(node, key,
+           fmt::format("expected a controller name or a mapping with a 'label', got {}",
+                       Describe(node)));
+    }
+    return Define(controllers_, std::move(def), "controller");
+  }
+
+  // Registers a label; a second definition must be the same as the first.
+  template <class Def>
+  std::string Define(std::map<std::string, Def>& table, Def def, std::string_view what) {
+    const auto it = table.find(def.label);
+    if (it == table.end()) {
+      std::string label = def.label;
+      table.emplace(label, std::move(def));
+      return label;
+    }
+    if (!it->second.SameAs(def)) {
+      const Origin& first = it->second.origin;
+      Fail(def.origin, fmt::format("{} label '{}' is defined differently at line {} ({}); a label "
+                                   "must mean one thing in the whole experiment",
+                                   what, def.label, first.line, first.key));
+    }
+    return def.label;
+  }
+
+  // ---- studies ----
+
+  void ReadStudies(const YAML::Node& node) {
+    RequireList(node, "studies", "studies");
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string key = IndexKey("studies", i);
+      const YAML::Node item = node[i];
+      if (!item.IsMap()) {
+        Fail(item, key,
+             fmt::format("expected a mapping with 'name', 'scenarios' and "
+                         "'controllers', got {}",
+                         Describe(item)));
+      }
+      const std::vector<Entry> entries = MapEntries(item, key, kStudyKeys, "in a study");
+      ExperimentStudy study;
+      const Entry* name = FindEntry(entries, "name");
+      if (name == nullptr) Fail(item, key, "missing required key 'name'");
+      study.name = ReadLabel(name->value, JoinKey(key, "name"), "study name");
+      for (std::size_t j = 0; j < plan_.studies.size(); ++j) {
+        if (plan_.studies[j].name == study.name) {
+          Fail(name->value, JoinKey(key, "name"),
+               fmt::format("study '{}' is defined twice (also studies[{}])", study.name, j));
+        }
+      }
+      study.title = study.name;
+      if (const Entry* e = FindEntry(entries, "title")) {
+        study.title = ReadString(e->value, JoinKey(key, "title"));
+      }
+      const Entry* scenarios = FindEntry(entries, "scenarios");
+      const Entry* controllers = FindEntry(entries, "controllers");
+      if (scenarios == nullptr) Fail(item, key, "missing required key 'scenarios'");
+      if (controllers == nullptr) Fail(item, key, "missing required key 'controllers'");
+      study.scenarios = ReadScenarioList(scenarios->value, JoinKey(key, "scenarios"));
+      study.controllers = ReadControllerList(controllers->value, JoinKey(key, "controllers"));
+      plan_.studies.push_back(std::move(study));
+    }
+  }
+
+  // ---- expansion ----
+
+  void BuildGroupsAndRuns() {
+    std::map<std::pair<std::string, std::string>, std::size_t> group_index;
+    for (ExperimentStudy& study : plan_.studies) {
+      for (const std::string& s : study.scenarios) {
+        for (const std::string& c : study.controllers) {
+          auto [it, added] = group_index.emplace(std::make_pair(s, c), plan_.groups.size());
+          if (added) plan_.groups.push_back(RunGroup{s, c});
+          study.groups.push_back(it->second);
+        }
+      }
+    }
+
+    Fnv1a64 hash;
+    hash.Add("rotorlab-experiment-1");
+    hash.Add(plan_.name);
+    for (const std::uint64_t seed : plan_.seeds) hash.Add(fmt::format("{}", seed));
+    plan_.runs.reserve(plan_.groups.size() * plan_.seeds.size());
+    for (const RunGroup& group : plan_.groups) {
+      const ScenarioParams params =
+          Resolve(scenarios_.at(group.scenario), controllers_.at(group.controller));
+      for (const std::uint64_t seed : plan_.seeds) {
+        RunSpec run;
+        run.index = plan_.runs.size();
+        run.scenario = group.scenario;
+        run.controller = group.controller;
+        run.seed = seed;
+        run.params = params;
+        run.params.seed = seed;
+        hash.Add(run.scenario);
+        hash.Add(run.controller);
+        hash.Add(DumpScenarioYaml(run.params));
+        plan_.runs.push_back(std::move(run));
+      }
+    }
+    plan_.config_hash = hash.Hex();
+  }
+
+  const std::string& ScenarioText(const ScenarioDef& def) {
+    if (def.builtin) {
+      auto [it, added] = texts_.try_emplace(fmt::format("builtin:{}", def.ref));
+      if (added) it->second = std::string(FindBuiltinScenario(def.ref)->yaml);
+      return it->second;
+    }
+    auto [it, added] = texts_.try_emplace(def.ref);
+    if (added) {
+      std::ifstream in(def.ref, std::ios::binary);
+      if (!in) {
+        const int error = errno;
+        texts_.erase(it);
+        Fail(def.ref_origin,
+             fmt::format("cannot read scenario file '{}': {}", def.ref, std::strerror(error)));
+      }
+      std::stringstream text;
+      text << in.rdbuf();
+      it->second = text.str();
+    }
+    return it->second;
+  }
+
+  // The group's scenario with every override in the documented order, validated by the reader.
+  ScenarioParams Resolve(const ScenarioDef& scenario, const ControllerDef& controller) {
+    std::vector<Override> all = common_set_;
+    all.insert(all.end(), scenario.set.begin(), scenario.set.end());
+    if (controller.controller) {
+      // Exactly what `rotorlab simulate --controller NAME` does: the controller's own defaults.
+      all.push_back(Override{fmt::format("controller={{name: {}}}", *controller.controller),
+                             controller.controller_origin, false});
+    }
+    all.insert(all.end(), controller.set.begin(), controller.set.end());
+    for (const std::string& text : options_.overrides) {
+      all.push_back(Override{text, Origin{}, true});
+    }
+    std::vector<std::string> texts;
+    for (const Override& o : all) texts.push_back(o.text);
+
+    const std::string source =
+        scenario.builtin ? fmt::format("builtin:{}", scenario.ref) : scenario.ref;
+    // Outside the try: an unreadable file is already reported against its entry.
+    const std::string& text = ScenarioText(scenario);
+    try {
+      return ParseScenario(text, source, texts);
+    } catch (const ConfigError& e) {
+      Rethrow(e, all, scenario, controller);
+    }
+  }
+
+  // Sends a scenario-reader error to the experiment entry behind it: the override that set the
+  // offending key when the reader blames "--set", else the scenario entry.
+  [[noreturn]] void Rethrow(const ConfigError& e, const std::vector<Override>& all,
+                            const ScenarioDef& scenario, const ControllerDef& controller) const {
+    const std::string run = fmt::format(" (run {} x {})", scenario.label, controller.label);
+    const Override* culprit = nullptr;
+    if (e.file() == kOverrideSource) {
+      // The last override that wrote the key or a section around it: later ones replace earlier.
+      for (auto it = all.rbegin(); it != all.rend() && culprit == nullptr; ++it) {
+        const std::string_view key_text = std::string_view(it->text).substr(0, it->text.find('='));
+        const std::string canonical = CanonicalOverrideKey(key_text);
+        if (IsUnder(e.key(), canonical) || IsUnder(canonical, e.key()) || e.key() == key_text ||
+            e.key() == it->text) {
+          culprit = &*it;
+        }
+      }
+    }
+    std::vector<std::string> messages;
+    if (culprit != nullptr && culprit->from_cli) {
+      for (const std::string& m : e.messages()) messages.push_back(m + run);
+      throw ConfigError(e.file(), e.line(), e.key(), e.reason() + run, std::move(messages));
+    }
+    // "--set: KEY: REASON" reads as "KEY: REASON" once it is placed at the override's own line.
+    auto inner = [&](const std::string& m) {
+      const std::string prefix = fmt::format("{}: ", kOverrideSource);
+      return culprit != nullptr && m.starts_with(prefix) ? m.substr(prefix.size()) : m;
+    };
+    const Origin& where = culprit != nullptr ? culprit->origin : scenario.ref_origin;
+    for (const std::string& m : e.messages()) {
+      messages.push_back(ConfigError::Format(source_, where.line, where.key, inner(m) + run));
+    }
+    throw ConfigError(source_, where.line, where.key, inner(e.what()) + run, std::move(messages));
+  }
+
+  std::string source_;
+  std::filesystem::path base_dir_;
+  const ExperimentLoadOptions& options_;
+  ExperimentPlan plan_;
+  std::vector<Override> common_set_;
+  std::map<std::string, ScenarioDef> scenarios_;
+  std::map<std::string, ControllerDef> controllers_;
+  std::map<std::string, std::string> texts_;  // scenario text by built-in name or path
+};
+
+}  // namespace
+
+std::span<const ExperimentKeySection> ExperimentFileKeys() {
+  return kKeySections;
+}
+
+ExperimentPlan ParseExperiment(std::string_view yaml_text, std::string_view source_name,
+                               const std::filesystem::path& base_dir,
+                               const ExperimentLoadOptions& options) {
+  const std::string source(source_name);
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(std::string(yaml_text));
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(source, e.mark.is_null() ? 0 : e.mark.line + 1, "",
+                      fmt::format("YAML syntax error: {}", e.msg));
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source, 0, "", fmt::format("YAML error: {}", e.msg));
+  }
+  if (documents.empty() || (documents.size() == 1 && documents[0].IsNull())) {
+    throw ConfigError(source, 0, "", "empty experiment file");
+  }
+  if (documents.size() > 1) {
+    throw ConfigError(source, LineOf(documents[1]), "",
+                      "more than one YAML document (one experiment per file)");
+  }
+  const YAML::Node& root = documents[0];
+  if (!root.IsMap()) {
+    throw ConfigError(
+        source, LineOf(root), "",
+        fmt::format("the top level must be a mapping of keys, got {}", Describe(root)));
+  }
+  try {
+    return ExperimentReader(source, base_dir, options).Read(root);
+  } catch (const YAML::Exception& e) {
+    // Not expected (node types are checked before they are read), but never let a yaml-cpp
+    // exception escape as something other than a ConfigError.
+    throw ConfigError(source, e.mark.is_null() ? 0 : e.mark.line + 1, "",
+                      fmt::format("YAML error: {}", e.msg));
+  }
+}
+
+ExperimentPlan LoadExperimentFile(const std::filesystem::path& path,
+                                  const ExperimentLoadOptions& options) {
+  const std::string source = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw ConfigError(source, 0, "", fmt::format("cannot read: {}", std::strerror(errno)));
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ConfigError(source, 0, "", "cannot read: I/O error");
+  const std::filesystem::path dir = path.parent_path();
+  return ParseExperiment(text.str(), source, dir.empty() ? std::filesystem::path(".") : dir,
+                         options);
+}
+
+ExperimentPlan LoadBuiltinExperiment(std::string_view name, const ExperimentLoadOptions& options) {
+  const BuiltinText* builtin = FindBuiltinExperiment(name);
+  if (builtin == nullptr) {
+    std::vector<std::string_view> names;
+    for (const auto& entry : BuiltinExperiments()) names.push_back(entry.name);
+    throw ConfigError(std::string(name), 0, "",
+                      fmt::format("no built-in experiment of that name; built-in experiments: {}",
+                                  JoinNames(names)));
+  }
+  // Built-in experiments name built-in scenarios only, so the folder is never used.
+  return ParseExperiment(builtin->yaml, fmt::format("builtin:{}", builtin->name), ".", options);
+}
+
+}  // namespace rotorlab

@@ -1,0 +1,51 @@
+#pragma once
+// Experiment files: YAML text -> ExperimentPlan (docs/experiment-format.md; spec §15-§16 for the
+// built-in `reproduce`). An experiment names scenarios (built-in or files) and controller variants
+// (a controller name plus overrides), in one study or several; the reader expands them into
+// groups and seeded runs, resolves and validates every run's scenario, and hashes the result.
+// Like the scenario reader it is strict and throws a ConfigError naming the experiment file, the
+// line and the entry ("exp.yaml:7: controllers[1].set[0]: ..."), with the scenario reader's
+// message inside when a run's scenario is the problem.
+
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rotorlab/config/config_error.h"
+#include "rotorlab/experiment/experiment_plan.h"
+
+namespace rotorlab {
+
+// What the command line adds to an experiment file.
+struct ExperimentLoadOptions {
+  std::optional<int> seed_count;       // --seeds N: replaces the file's seeds with 1..N (N >= 1)
+  std::vector<std::string> overrides;  // --set: applied to every run after the file's own
+};
+
+// Reads and expands an experiment file; scenario files it names are relative to its folder.
+ExperimentPlan LoadExperimentFile(const std::filesystem::path& path,
+                                  const ExperimentLoadOptions& options = {});
+
+// The same from text; `source_name` is the file name used in error messages and `base_dir` the
+// folder `file:` entries are relative to.
+ExperimentPlan ParseExperiment(std::string_view yaml_text, std::string_view source_name,
+                               const std::filesystem::path& base_dir,
+                               const ExperimentLoadOptions& options = {});
+
+// A built-in experiment (builtin.h, `experiments/NAME.yaml`); an unknown name is a ConfigError
+// that lists the valid ones.
+ExperimentPlan LoadBuiltinExperiment(std::string_view name,
+                                     const ExperimentLoadOptions& options = {});
+
+// The keys each part of an experiment file accepts, as the reader's "valid keys" messages list
+// them; tests/config/experiment_reader_test.cc checks docs/experiment-format.md names them all.
+struct ExperimentKeySection {
+  std::string_view section;  // "top level", "seeds", "a scenario entry", ...
+  std::span<const std::string_view> keys;
+};
+std::span<const ExperimentKeySection> ExperimentFileKeys();
+
+}  // namespace rotorlab

@@ -1,0 +1,82 @@
+#include "rotorlab/experiment/runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "rotorlab/experiment/run_scoring.h"
+
+namespace rotorlab {
+
+RunRecord ExecuteRun(const RunSpec& run, SimLog& log) {
+  auto controller = MakeScenarioController(run.params);
+  const SimResult result = Simulate(run.params, *controller, log);
+  RunRecord record;
+  record.index = run.index;
+  record.scenario = run.scenario;
+  record.controller = run.controller;
+  record.seed = run.seed;
+  record.exit = result.status.exit;
+  record.reason = result.status.reason;
+  record.end_time_s = result.status.end_time_s;
+  record.metrics = ScoreRun(run.params, log);
+  record.timing = result.controller_timing;
+  record.wall_time_s = result.wall_time_s;
+  return record;
+}
+
+std::vector<RunRecord> RunPlan(const ExperimentPlan& plan, const RunnerOptions& options,
+                               const std::vector<bool>& skip, const RunDoneCallback& on_done) {
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    if (skip.empty() || !skip[i]) todo.push_back(i);
+  }
+  int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  jobs = std::clamp(jobs, 1, std::max(1, static_cast<int>(todo.size())));
+
+  std::mutex mutex;  // guards next, records, error and the callback
+  std::size_t next = 0;
+  std::vector<RunRecord> records;
+  records.reserve(todo.size());
+  std::exception_ptr error;
+
+  auto worker = [&] {
+    SimLog log;  // reused across this worker's runs: Simulate() reserves what each needs
+    for (;;) {
+      std::size_t run_index;
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (error || next >= todo.size()) return;
+        if (options.stop && options.stop->load()) return;
+        run_index = todo[next++];
+      }
+      try {
+        RunRecord record = ExecuteRun(plan.runs[run_index], log);
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (on_done) on_done(record, log);
+        records.push_back(std::move(record));
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+        return;
+      }
+    }
+  };
+
+  if (jobs == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> threads;
+    threads.reserve(static_cast<std::size_t>(jobs));
+    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+    for (auto& t : threads) t.join();
+  }
+  if (error) std::rethrow_exception(error);
+  std::sort(records.begin(), records.end(),
+            [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
+  return records;
+}
+
+}  // namespace rotorlab

@@ -1,0 +1,54 @@
+#pragma once
+// Executes an ExperimentPlan on a pool of threads. Each run is independent and deterministic
+// (own controller, own Simulation, own seeded streams), so the records are identical whatever the
+// number of threads; only the timing fields differ between executions. No file I/O here: the
+// caller's callback writes results as runs finish.
+
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "rotorlab/core/sim_log.h"
+#include "rotorlab/experiment/experiment_plan.h"
+#include "rotorlab/metrics/run_metrics.h"
+#include "rotorlab/sim/simulator.h"
+
+namespace rotorlab {
+
+struct RunRecord {
+  std::size_t index = 0;
+  std::string scenario;
+  std::string controller;
+  std::uint64_t seed = 0;
+  SimExit exit = SimExit::kRunning;
+  DivergenceReason reason = DivergenceReason::kNone;
+  double end_time_s = 0.0;
+  std::vector<NamedMetric> metrics;  // MetricTable() order
+  // Measured, not deterministic (spec M9): never part of metrics.csv.
+  ControllerTiming timing;
+  double wall_time_s = 0.0;
+
+  bool diverged() const { return exit == SimExit::kDiverged; }
+};
+
+// One run: simulate into `log` and score it (experiment/run_scoring.h).
+RunRecord ExecuteRun(const RunSpec& run, SimLog& log);
+
+struct RunnerOptions {
+  int jobs = 0;                              // worker threads; 0 = std::thread::hardware_concurrency()
+  const std::atomic<bool>* stop = nullptr;   // when set, no new run starts; running runs finish
+};
+
+// Called once per finished run, never concurrently (the runner serialises the calls); `log` is
+// the run's log, valid only during the call.
+using RunDoneCallback = std::function<void(const RunRecord& record, const SimLog& log)>;
+
+// Runs every plan.runs[i] with !skip[i] (skip may be empty: run all). Returns the records of the
+// runs executed, sorted by index. Exceptions from a run (a bug, not a divergence) stop the pool
+// and are rethrown here after the workers have joined.
+std::vector<RunRecord> RunPlan(const ExperimentPlan& plan, const RunnerOptions& options,
+                               const std::vector<bool>& skip, const RunDoneCallback& on_done);
+
+}  // namespace rotorlab

@@ -1,0 +1,50 @@
+#pragma once
+// The result files of an experiment (docs/experiment-output.md): metrics.csv (one row per run),
+// the per-run result JSON that `--resume` reads back, summary.json (the statistics per scenario x
+// controller) and summary.md (the report tables). Pure formatting: the caller writes the text with
+// io/file_writer.h, so every file is atomic and these functions stay testable without a disk.
+//
+// Reproducibility: metrics.csv and the statistics hold no measured timing, so they are
+// byte-identical whatever the number of worker threads; the timing lives only in the per-run JSON,
+// the timing block of summary.json and the execution-time column of summary.md.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "rotorlab/experiment/experiment_plan.h"
+#include "rotorlab/experiment/runner.h"
+#include "rotorlab/experiment/summary.h"
+
+namespace rotorlab::io {
+
+// metrics.csv: one row per record in index order (whatever the order of `records`). Header:
+//   index,scenario,controller,seed,exit_status,divergence_reason,end_time_s,<MetricTable() names>
+// exit_status and divergence_reason are SimExitName / DivergenceReasonName; numbers in shortest
+// round-trip form as in log.csv; an undefined metric is an empty field; labels as they are (the
+// config reader forbids ',', '"' and newlines in them). Throws std::invalid_argument when two
+// records share an index or a record lacks a MetricTable() entry (a bug upstream, not data).
+std::string FormatMetricsCsv(const std::vector<RunRecord>& records);
+
+// One run's record, every field including the measured timing; doubles are stored exactly
+// (shortest round trip) and metrics as an object name -> number | null.
+nlohmann::json RunRecordToJson(const RunRecord& record);
+
+// The inverse of RunRecordToJson, exact to the bit (−0.0 and subnormals included). Extra top-level
+// keys are ignored, so a caller may add its own (a config hash). Throws std::runtime_error naming
+// the field when one is missing or malformed, and naming the metric when one is unknown or missing
+// (a result written by another version of rotorlab).
+RunRecord RunRecordFromJson(const nlohmann::json& json);
+
+// summary.json: the plan (name, description, seeds, baseline, config hash, studies), the progress
+// (runs planned / done) and, per group in plan order, failures, timing and every metric's
+// statistics and paired comparison with the baseline. snake_case keys; undefined values are null.
+nlohmann::json SummaryToJson(const ExperimentPlan& plan, const ExperimentSummary& summary);
+
+// summary.md: the report a reviewer reads. Per study and scenario a Table 6-style table (execution
+// time, chattering, control energy, steady-state error, failure rate) and a Table 2-style table
+// (the paper's required performances as PASS / FAIL / n/a per controller), the paired differences
+// against the baseline, an appendix with every metric per group, and a note on comparability.
+std::string FormatSummaryMarkdown(const ExperimentPlan& plan, const ExperimentSummary& summary);
+
+}  // namespace rotorlab::io
