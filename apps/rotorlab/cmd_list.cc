@@ -1,7 +1,7 @@
 // `rotorlab list [airframes|trajectories|disturbances|controllers|scenarios|experiments]`
-#include <string>
-
 #include <fmt/format.h>
+
+#include <string>
 
 #include "commands.h"
 #include "rotorlab/config/builtin.h"
@@ -29,17 +29,18 @@ void PrintBuiltins() {
   fmt::print("experiments:\n");
   for (const BuiltinText& b : BuiltinExperiments()) {
     const ExperimentPlan plan = LoadBuiltinExperiment(b.name);
-    fmt::print("  {:<22} {} ({} groups x {} seeds)\n", b.name, plan.description,
-               plan.groups.size(), plan.seeds.size());
+    fmt::print("  {:<22} {} ({} groups x {} seeds)\n", b.name, plan.description, plan.groups.size(),
+               plan.seeds.size());
   }
 }
 
 }  // namespace
 
 void RegisterList(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("list", "List the registered airframes, trajectories, "
-                                         "disturbances, controllers and the shipped scenarios "
-                                         "and experiments");
+  auto* cmd = app.add_subcommand("list",
+                                 "List the registered airframes, trajectories, "
+                                 "disturbances, controllers and the shipped scenarios "
+                                 "and experiments");
   auto what = std::make_shared<std::string>();
   cmd->add_option("what", *what,
                   "airframes | trajectories | disturbances | controllers | scenarios | experiments")

@@ -12,8 +12,8 @@
 // with the same metrics.csv as an uninterrupted run.
 
 #include <fmt/format.h>
-#include <unistd.h>
 #include <sys/utsname.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -169,9 +169,10 @@ int RunExperimentCommand(const RunOptions& opt, const char* command) {
     std::set<fs::path> dirs;
     for (const RunSpec& run : plan.runs) {
       if (!dirs.insert(RunDir(out, run)).second) {
-        throw BadInput(fmt::format("{}: labels '{}' / '{}' map to a folder another run uses; "
-                                   "rename one",
-                                   opt.experiment, run.scenario, run.controller));
+        throw BadInput(
+            fmt::format("{}: labels '{}' / '{}' map to a folder another run uses; "
+                        "rename one",
+                        opt.experiment, run.scenario, run.controller));
       }
     }
     if (fs::exists(manifest_path)) {
@@ -181,9 +182,10 @@ int RunExperimentCommand(const RunOptions& opt, const char* command) {
           fs::remove(out / f);
         }
       } else if (!opt.resume) {
-        throw BadInput(fmt::format("{}: already holds an experiment (manifest.json); use --resume "
-                                   "to complete it, --overwrite to replace it, or another --out",
-                                   out.string()));
+        throw BadInput(
+            fmt::format("{}: already holds an experiment (manifest.json); use --resume "
+                        "to complete it, --overwrite to replace it, or another --out",
+                        out.string()));
       } else {
         const nlohmann::json old = io::ReadJsonFile(manifest_path);
         const std::string old_hash = old.value("config_hash", "");
@@ -322,7 +324,8 @@ void AddCommonOptions(CLI::App* cmd, RunOptions& opt) {
 void RegisterRun(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<RunOptions>();
   auto* cmd = app.add_subcommand(
-      "run", "Run an experiment (scenarios x controllers x seeds); write metrics.csv and summaries");
+      "run",
+      "Run an experiment (scenarios x controllers x seeds); write metrics.csv and summaries");
   cmd->add_option("experiment", opt->experiment,
                   "experiment YAML file (docs/experiment-format.md) or a built-in name")
       ->required();

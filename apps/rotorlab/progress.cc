@@ -39,10 +39,13 @@ void ExperimentProgress::DrawBar() {
   const std::size_t fresh = done_ - done_at_start_;
   const std::size_t left = total_ - done_;
   std::string eta = "--:--";
-  if (fresh > 0) eta = FormatDuration(elapsed / static_cast<double>(fresh) * static_cast<double>(left));
+  if (fresh > 0)
+    eta = FormatDuration(elapsed / static_cast<double>(fresh) * static_cast<double>(left));
   constexpr int kWidth = 30;
   const int filled =
-      total_ > 0 ? static_cast<int>(kWidth * static_cast<double>(done_) / static_cast<double>(total_)) : kWidth;
+      total_ > 0
+          ? static_cast<int>(kWidth * static_cast<double>(done_) / static_cast<double>(total_))
+          : kWidth;
   fmt::print(stderr, "\r[{}{}] {}/{} runs  {} elapsed  ETA {} ", std::string(filled, '#'),
              std::string(kWidth - filled, ' '), done_, total_, FormatDuration(elapsed), eta);
   std::fflush(stderr);

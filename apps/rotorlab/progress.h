@@ -17,7 +17,8 @@ class ExperimentProgress {
 
   // `runs_per_scenario`: how many runs each scenario label has in total; `already_done` the runs
   // found complete (--resume), counted as done from the start.
-  ExperimentProgress(Mode mode, std::size_t total, std::map<std::string, std::size_t> runs_per_scenario,
+  ExperimentProgress(Mode mode, std::size_t total,
+                     std::map<std::string, std::size_t> runs_per_scenario,
                      const std::map<std::string, std::size_t>& already_done);
 
   void RunFinished(const std::string& scenario);

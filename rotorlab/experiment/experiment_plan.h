@@ -29,7 +29,7 @@ struct RunSpec {
   std::string scenario;    // scenario label
   std::string controller;  // controller-variant label
   std::uint64_t seed = 1;
-  ScenarioParams params;   // fully resolved, params.seed == seed
+  ScenarioParams params;  // fully resolved, params.seed == seed
 };
 
 struct RunGroup {
@@ -38,8 +38,8 @@ struct RunGroup {
 };
 
 struct ExperimentStudy {
-  std::string name;                  // e.g. "paper-comparison"
-  std::string title;                 // one line for the report
+  std::string name;                      // e.g. "paper-comparison"
+  std::string title;                     // one line for the report
   std::vector<std::string> scenarios;    // labels, in order
   std::vector<std::string> controllers;  // labels, in order
   std::vector<std::size_t> groups;       // indices into ExperimentPlan::groups, scenario-major

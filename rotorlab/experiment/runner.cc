@@ -33,7 +33,8 @@ std::vector<RunRecord> RunPlan(const ExperimentPlan& plan, const RunnerOptions& 
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     if (skip.empty() || !skip[i]) todo.push_back(i);
   }
-  int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  int jobs =
+      options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
   jobs = std::clamp(jobs, 1, std::max(1, static_cast<int>(todo.size())));
 
   std::mutex mutex;  // guards next, records, error and the callback

@@ -37,8 +37,8 @@ struct RunRecord {
 RunRecord ExecuteRun(const RunSpec& run, SimLog& log);
 
 struct RunnerOptions {
-  int jobs = 0;                              // worker threads; 0 = std::thread::hardware_concurrency()
-  const std::atomic<bool>* stop = nullptr;   // when set, no new run starts; running runs finish
+  int jobs = 0;  // worker threads; 0 = std::thread::hardware_concurrency()
+  const std::atomic<bool>* stop = nullptr;  // when set, no new run starts; running runs finish
 };
 
 // Called once per finished run, never concurrently (the runner serialises the calls); `log` is

@@ -37,7 +37,8 @@ struct SampleStats {
 };
 
 // nullopt for an empty sample. Values must be finite.
-std::optional<SampleStats> Summarize(std::span<const double> values, Better better = Better::kLower);
+std::optional<SampleStats> Summarize(std::span<const double> values,
+                                     Better better = Better::kLower);
 
 struct PairedComparison {
   std::size_t n = 0;  // pairs used

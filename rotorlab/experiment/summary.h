@@ -26,7 +26,7 @@ std::optional<Better> MetricBetter(std::string_view metric);
 struct MetricSummary {
   std::string_view metric;  // a MetricTable() name
   std::optional<SampleStats> stats;
-  std::size_t undefined = 0;  // runs (not diverged) where the metric is undefined
+  std::size_t undefined = 0;                    // runs (not diverged) where the metric is undefined
   std::optional<PairedComparison> vs_baseline;  // absent for the baseline itself or without one
 };
 

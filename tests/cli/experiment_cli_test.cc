@@ -81,17 +81,18 @@ class ExperimentCli : public ::testing::Test {
 
   // A small experiment: the step scenario (noise-free) and S1 shortened, two controllers, seeds.
   fs::path SmallExperiment(int seeds, double horizon_s) {
-    return Write("exp.yaml", "name: small\n"
-                             "description: \"two scenarios, two controllers\"\n"
-                             "seeds: {first: 1, count: " +
-                                 std::to_string(seeds) +
-                                 "}\n"
-                                 "baseline: fsmc\n"
-                                 "set: [horizon_s=" +
-                                 std::to_string(horizon_s) +
-                                 ", rates.log_hz=100]\n"
-                                 "scenarios: [s1-paper, s7-step]\n"
-                                 "controllers: [fsmc, dlsdf]\n");
+    return Write("exp.yaml",
+                 "name: small\n"
+                 "description: \"two scenarios, two controllers\"\n"
+                 "seeds: {first: 1, count: " +
+                     std::to_string(seeds) +
+                     "}\n"
+                     "baseline: fsmc\n"
+                     "set: [horizon_s=" +
+                     std::to_string(horizon_s) +
+                     ", rates.log_hz=100]\n"
+                     "scenarios: [s1-paper, s7-step]\n"
+                     "controllers: [fsmc, dlsdf]\n");
   }
 
   fs::path dir_;
@@ -131,12 +132,12 @@ TEST_F(ExperimentCli, RunWritesEveryOutput) {
 
 TEST_F(ExperimentCli, JobsDoNotChangeTheResults) {
   const fs::path exp = SmallExperiment(3, 20.0);
-  ASSERT_EQ(Run("run " + exp.string() + " --quiet --jobs 1 --out " + (dir_ / "j1").string())
-                .exit_code,
-            0);
-  ASSERT_EQ(Run("run " + exp.string() + " --quiet --jobs 2 --out " + (dir_ / "j2").string())
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      Run("run " + exp.string() + " --quiet --jobs 1 --out " + (dir_ / "j1").string()).exit_code,
+      0);
+  ASSERT_EQ(
+      Run("run " + exp.string() + " --quiet --jobs 2 --out " + (dir_ / "j2").string()).exit_code,
+      0);
   const std::string a = ReadFile(dir_ / "j1" / "metrics.csv");
   ASSERT_FALSE(a.empty());
   EXPECT_EQ(a, ReadFile(dir_ / "j2" / "metrics.csv"));
@@ -150,15 +151,16 @@ TEST_F(ExperimentCli, InterruptedThenResumedEqualsUninterrupted) {
   ASSERT_EQ(Run("run " + exp.string() + " --quiet --jobs 1 --out " + full.string()).exit_code, 0);
 
   const std::string cli = ROTORLAB_CLI;
-  std::vector<std::string> args = {cli,   "run",        exp.string(), "--quiet",
-                                   "--jobs", "1",       "--out",      cut.string()};
+  std::vector<std::string> args = {cli,      "run", exp.string(), "--quiet",
+                                   "--jobs", "1",   "--out",      cut.string()};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
   ASSERT_EQ(posix_spawn(&pid, cli.c_str(), nullptr, nullptr, argv.data(), environ), 0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (CountFiles(cut / "runs", "result.json") < 3 && std::chrono::steady_clock::now() < deadline) {
+  while (CountFiles(cut / "runs", "result.json") < 3 &&
+         std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   kill(pid, SIGINT);
@@ -200,10 +202,10 @@ TEST_F(ExperimentCli, ResumeRefusesAChangedExperiment) {
   EXPECT_NE(r.err.find("config hash"), std::string::npos) << r.err;
   EXPECT_EQ(Lines(r.err), 1) << r.err;
   // --overwrite replaces it.
-  EXPECT_EQ(Run("run " + exp.string() + " --quiet --overwrite --set horizon_s=11 --out " +
-                out.string())
-                .exit_code,
-            0);
+  EXPECT_EQ(
+      Run("run " + exp.string() + " --quiet --overwrite --set horizon_s=11 --out " + out.string())
+          .exit_code,
+      0);
 }
 
 TEST_F(ExperimentCli, BadInputIsOneLineAndExitTwo) {
@@ -212,7 +214,8 @@ TEST_F(ExperimentCli, BadInputIsOneLineAndExitTwo) {
        {std::string("run ") + (dir_ / "missing.yaml").string() + " --out " + out.string(),
         "run " + SmallExperiment(1, 10.0).string() + " --seeds 0 --out " + out.string(),
         "run " + SmallExperiment(1, 10.0).string() + " --set horizon_s=-1 --out " + out.string(),
-        "run " + Write("bad.yaml", "name: x\nscenarios: [s1-paper]\ncontrollers: [nope]\n").string() +
+        "run " +
+            Write("bad.yaml", "name: x\nscenarios: [s1-paper]\ncontrollers: [nope]\n").string() +
             " --out " + out.string()}) {
     const Result r = Run(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
@@ -224,8 +227,9 @@ TEST_F(ExperimentCli, BadInputIsOneLineAndExitTwo) {
 // `reproduce --seeds 2` on a 40-s horizon: the ordering of spec §15.3 on S1 (fair presets).
 TEST_F(ExperimentCli, ReproduceShowsThePaperOrdering) {
   const fs::path out = dir_ / "repro";
-  const Result r = Run("reproduce --seeds 2 --set horizon_s=40 --set rates.log_hz=500 --quiet --out " +
-                       out.string());
+  const Result r =
+      Run("reproduce --seeds 2 --set horizon_s=40 --set rates.log_hz=500 --quiet --out " +
+          out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = nlohmann::json::parse(ReadFile(out / "summary.json"));
   ASSERT_TRUE(summary.contains("groups"));

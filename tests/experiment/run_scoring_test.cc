@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "rotorlab/control/sliding_mode_params.h"
+#include "rotorlab/experiment/runner.h"
 #include "rotorlab/sim/simulator.h"
 
 namespace rotorlab {
@@ -94,6 +95,67 @@ TEST(ScoreRun, PayloadStepObserverDelayNearTheClosedForm) {
   const auto sse = FindMetric(metrics, "steady_state_error_m");
   ASSERT_TRUE(sse);
   EXPECT_LT(*sse, 0.005);
+}
+
+}  // namespace
+}  // namespace rotorlab
+
+namespace rotorlab {
+namespace {
+
+// Paired seeding: two controllers on the same scenario and seed see the identical disturbance and
+// sensor-noise realisation. D1 is a state-independent force, so the true d_x, d_y, d_z agree to
+// rounding, and the GPS noise (fix − true position at the fix time) is the same draw.
+TEST(PairedSeeding, SameSeedSameDisturbanceAndNoiseWhateverTheController) {
+  ScenarioParams base;
+  base.name = "paired";
+  base.horizon_s = 40.0;
+  base.rates.log_hz = 100.0;
+  base.disturbances = {PaperRandomParams{}};
+  base.seed = 7;
+  RunSpec a{0, "paired", "smc", 7, base}, b{1, "paired", "dlsdf", 7, base};
+  a.params.controller = SmcDefaults();
+  b.params.controller = DlsdfDefaults();
+  SimLog log_a, log_b;
+  const RunRecord ra = ExecuteRun(a, log_a), rb = ExecuteRun(b, log_b);
+  ASSERT_EQ(ra.exit, SimExit::kCompleted);
+  ASSERT_EQ(rb.exit, SimExit::kCompleted);
+  ASSERT_EQ(log_a.rows(), log_b.rows());
+  double max_d = 0.0, max_x = 0.0, max_d_after = 0.0;
+  for (std::size_t i = 0; i < log_a.rows(); ++i) {
+    for (LogColumn c : {LogColumn::kDx, LogColumn::kDy, LogColumn::kDz}) {
+      max_d = std::max(max_d, std::abs(log_a.at(i, c) - log_b.at(i, c)));
+      if (log_a.at(i, LogColumn::kT) > 26.0)
+        max_d_after = std::max(max_d_after, std::abs(log_a.at(i, c)));
+    }
+    max_x = std::max(max_x, std::abs(log_a.at(i, LogColumn::kX) - log_b.at(i, LogColumn::kX)));
+  }
+  EXPECT_LT(max_d, 1e-9);
+  EXPECT_GT(max_d_after, 0.3);  // the disturbance is really there
+  EXPECT_GT(max_x, 1e-3);       // and the two controllers really flew differently
+  // GPS noise: at t = 0 both vehicles are at the same place, so the first fixes agree exactly; on
+  // later fixes the noise (gps − true position at the measurement instant, here the fix time since
+  // the latency is 0 and fixes fall on log rows) is the same draw.
+  // (The final row at T is logged before a fix at T would be sampled, so it is left out.)
+  for (std::size_t i = 0; i + 1 < log_a.rows(); i += 10) {  // every 0.1 s = every fix
+    for (auto [g, p] :
+         {std::pair{LogColumn::kGpsX, LogColumn::kX}, std::pair{LogColumn::kGpsY, LogColumn::kY},
+          std::pair{LogColumn::kGpsZ, LogColumn::kZ}}) {
+      const double noise_a = log_a.at(i, g) - log_a.at(i, p);
+      const double noise_b = log_b.at(i, g) - log_b.at(i, p);
+      ASSERT_NEAR(noise_a, noise_b, 1e-9) << "row " << i;
+    }
+  }
+  // A different seed gives a different realisation.
+  RunSpec c = b;
+  c.params.seed = c.seed = 8;
+  SimLog log_c;
+  ExecuteRun(c, log_c);
+  double diff = 0.0;
+  for (std::size_t i = 0; i < log_c.rows(); ++i) {
+    diff = std::max(diff, std::abs(log_c.at(i, LogColumn::kDx) - log_b.at(i, LogColumn::kDx)));
+  }
+  EXPECT_GT(diff, 0.1);
 }
 
 }  // namespace
