@@ -11,6 +11,15 @@ function(rotorlab_target_defaults target)
   endif()
 endfunction()
 
+# The dense linear algebra of design-time code (Riccati, Hamiltonian Schur, complex SVD) takes
+# minutes per file to compile with the sanitizers at -O1 and runs only at construction, so the
+# sanitizer build compiles those files at -O0. Call from the CMakeLists of the files' directory.
+function(rotorlab_sanitizer_compile_fast)
+  if(ROTORLAB_SANITIZE)
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS -O0)
+  endif()
+endfunction()
+
 # rotorlab_add_module(NAME SOURCES a.cc b.cc DEPS other_module ...)
 # Creates library target rotorlab_<NAME> with alias rotorlab::<NAME>; headers are included as
 # "rotorlab/<NAME>/<file>.h" from the repository root.
@@ -35,6 +44,9 @@ function(rotorlab_add_test name)
   endforeach()
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   rotorlab_target_defaults(${name})
+  # Test code itself needs no -O3 (the libraries under test keep it): -O1 compiles the gtest-heavy
+  # test files about a quarter faster, which matters for CI's time budget.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   # The sanitizer stage of CI builds only the unit tests (`make test-asan`).
   if("unit" IN_LIST ARG_LABELS)

@@ -19,3 +19,4 @@ rotorlab_add_module(control
           laws/sliding_law.cc
           laws/tanh_mapping.cc
   DEPS core dynamics fuzzy)
+rotorlab_sanitizer_compile_fast(laws/riccati.cc laws/linear_analysis.cc)

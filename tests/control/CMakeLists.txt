@@ -22,3 +22,4 @@ rotorlab_add_test(test_control_baseline
   SOURCES pid_controller_test.cc se3_controller_test.cc super_twisting_controller_test.cc
   DEPS control sim LABELS unit)
 
+rotorlab_sanitizer_compile_fast(riccati_test.cc linear_analysis_test.cc)
