@@ -1,5 +1,7 @@
 #include "rotorlab/core/sim_log.h"
 
+#include <algorithm>
+
 namespace rotorlab {
 
 const std::array<LogColumnInfo, kLogColumnCount>& LogColumnTable() {
@@ -63,7 +65,14 @@ const std::array<LogColumnInfo, kLogColumnCount>& LogColumnTable() {
 
 void SimLog::Reserve(std::size_t capacity_rows) {
   capacity_ = capacity_rows;
-  data_.assign(capacity_ * kLogColumnCount, 0.0);
+  // Reuses the storage when the size is unchanged (an experiment worker's next run): refilling
+  // mapped memory is several times cheaper than faulting in fresh pages.
+  const std::size_t size = capacity_ * kLogColumnCount;
+  if (data_.size() == size) {
+    std::fill(data_.begin(), data_.end(), 0.0);
+  } else {
+    data_.assign(size, 0.0);
+  }
   rows_ = 0;
   current_ = 0;
 }
