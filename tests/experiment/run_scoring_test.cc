@@ -71,6 +71,30 @@ TEST(RunMetricContext, OnsetIsTheEarliestStartAndTheDelayChannelFollowsTheStep) 
   EXPECT_FALSE(MakeRunMetricContext(s).disturbance_onset_s);
 }
 
+// Settling is a noise-free measurement (spec §14 M5): defined on the noise-free step, undefined for
+// the same step with sensor noise.
+TEST(ScoreRun, SettlingOnlyForNoiseFreeRuns) {
+  ScenarioParams s;
+  s.name = "step";
+  s.horizon_s = 15.0;
+  s.trajectory = HoverParams{Vec3(1.0, 0.0, 1.0), 0.0, 0.0, 1.0};
+  s.controller = DlsdfDefaults();
+  s.rates.log_hz = 100.0;
+  s.sensors.noise_free = true;
+  auto run = [](const ScenarioParams& p) {
+    auto c = MakeScenarioController(p);
+    SimLog log;
+    Simulate(p, *c, log);
+    return FindMetric(ScoreRun(p, log), "settling_time_s");
+  };
+  const auto clean = run(s);
+  ASSERT_TRUE(clean);
+  EXPECT_GT(*clean, 1.0);
+  EXPECT_LT(*clean, 10.0);
+  s.sensors.noise_free = false;
+  EXPECT_FALSE(run(s));
+}
+
 // A payload step in hover scored end to end: the DO delay on z is near the ESO closed form
 // 5.322/ω_o (spec §10.4) and the steady-state error is small.
 TEST(ScoreRun, PayloadStepObserverDelayNearTheClosedForm) {
