@@ -5,8 +5,9 @@
 #include <malloc.h>
 #endif
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
 
 #include "commands.h"
 #include "rotorlab_version.h"

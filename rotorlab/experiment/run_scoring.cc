@@ -67,7 +67,8 @@ RunMetricContext MakeRunMetricContext(const ScenarioParams& s) {
 
 std::vector<NamedMetric> ScoreRun(const ScenarioParams& scenario, const SimLog& log,
                                   const MetricOptions& options) {
-  std::vector<NamedMetric> metrics = ComputeRunMetrics(log, MakeRunMetricContext(scenario), options);
+  std::vector<NamedMetric> metrics =
+      ComputeRunMetrics(log, MakeRunMetricContext(scenario), options);
   // Spec §14 M5: settling is measured on the noise-free variant. With sensor noise the 5-cm floor
   // is within 3x the estimator's error, so a value would only say the noise happened to stay
   // small; report "never settles" (undefined) instead.

@@ -24,6 +24,12 @@ MeanSd MeanAndSd(std::span<const double> values) {
   MeanSd out;
   out.mean = sum / n;
   if (values.size() < 2) return out;
+  // Identical values (a noise-free scenario over several seeds): the mean is that value and the
+  // spread exactly zero, not the rounding residue of sum / n.
+  if (std::all_of(values.begin(), values.end(), [&](double v) { return v == values[0]; })) {
+    out.mean = values[0];
+    return out;
+  }
   double ss = 0.0;
   for (const double v : values) ss += (v - out.mean) * (v - out.mean);
   out.sd = std::sqrt(ss / (n - 1.0));

@@ -258,3 +258,22 @@ TEST(StudentTQuantile, RejectsOutOfRangeArguments) {
 
 }  // namespace
 }  // namespace rotorlab
+
+namespace rotorlab {
+namespace {
+
+// Ten identical values (a noise-free scenario over ten seeds): mean exactly the value, spread and
+// interval half-width exactly zero, not the rounding residue of sum / n.
+TEST(Summarize, IdenticalValuesHaveExactlyZeroSpread) {
+  const std::vector<double> v(10, 0.1 + 0.2);
+  const auto s = Summarize(v);
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->mean, 0.1 + 0.2);
+  EXPECT_EQ(s->sd, 0.0);
+  ASSERT_TRUE(s->ci95_low && s->ci95_high);
+  EXPECT_EQ(*s->ci95_low, s->mean);
+  EXPECT_EQ(*s->ci95_high, s->mean);
+}
+
+}  // namespace
+}  // namespace rotorlab
