@@ -130,6 +130,34 @@ TEST_F(ExperimentCli, RunWritesEveryOutput) {
   EXPECT_NE(md.find("dlsdf"), std::string::npos);
 }
 
+// Progress on stderr: one line per finished scenario when stderr is not a terminal, a redrawn bar
+// with ETA on a terminal (faked with script(1)), nothing with --quiet.
+TEST_F(ExperimentCli, ProgressLinesBarAndQuiet) {
+  const fs::path exp = SmallExperiment(2, 5.0);
+  const Result lines = Run("run " + exp.string() + " --jobs 1 --out " + (dir_ / "a").string());
+  ASSERT_EQ(lines.exit_code, 0) << lines.err;
+  EXPECT_NE(lines.err.find("s1-paper: 4 runs done"), std::string::npos) << lines.err;
+  EXPECT_NE(lines.err.find("s7-step: 4 runs done (8/8 in all"), std::string::npos) << lines.err;
+  EXPECT_EQ(lines.err.find("ETA"), std::string::npos) << lines.err;
+
+  const Result quiet =
+      Run("run " + exp.string() + " --jobs 1 --quiet --out " + (dir_ / "b").string());
+  ASSERT_EQ(quiet.exit_code, 0);
+  EXPECT_TRUE(quiet.err.empty()) << quiet.err;
+  EXPECT_TRUE(quiet.out.empty()) << quiet.out;
+
+  if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1)";
+  const fs::path tty_out = dir_ / "tty.txt";
+  const std::string cmd = "script -qec \"" + std::string(ROTORLAB_CLI) + " run " + exp.string() +
+                          " --jobs 1 --out " + (dir_ / "c").string() + "\" /dev/null > " +
+                          tty_out.string() + " 2>&1 </dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string tty = ReadFile(tty_out);
+  EXPECT_NE(tty.find("\r["), std::string::npos) << tty;  // redrawn in place
+  EXPECT_NE(tty.find("8/8 runs"), std::string::npos) << tty;
+  EXPECT_NE(tty.find("ETA"), std::string::npos) << tty;
+}
+
 TEST_F(ExperimentCli, JobsDoNotChangeTheResults) {
   const fs::path exp = SmallExperiment(3, 20.0);
   ASSERT_EQ(
