@@ -24,10 +24,18 @@
 
 #include "rotorlab/config/builtin.h"
 #include "rotorlab/config/scenario_reader.h"
+#include "rotorlab/config/yaml_text.h"
 #include "rotorlab/control/controller_registry.h"
 
 namespace rotorlab {
 namespace {
+
+using config_internal::Describe;
+using config_internal::IndexKey;
+using config_internal::IsUnder;
+using config_internal::JoinKey;
+using config_internal::JoinNames;
+using config_internal::LineOf;
 
 // ---- the format's keys (also the "valid keys" of the error messages) ----
 
@@ -53,51 +61,9 @@ constexpr std::string_view kOverrideSource = "--set";  // the scenario reader's 
 
 // ---- small helpers ----
 
-std::string JoinKey(std::string_view path, std::string_view name) {
-  if (path.empty()) return std::string(name);
-  return fmt::format("{}.{}", path, name);
-}
-
-std::string IndexKey(std::string_view path, std::size_t index) {
-  return fmt::format("{}[{}]", path, index);
-}
-
-template <class Names>
-std::string JoinNames(const Names& names) {
-  std::string out;
-  for (const auto& name : names) {
-    if (!out.empty()) out += ", ";
-    out += name;
-  }
-  return out;
-}
-
-std::string Describe(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Null:
-      return "null";
-    case YAML::NodeType::Scalar:
-      return fmt::format("'{}'", node.Scalar());
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Map:
-      return "a mapping";
-    case YAML::NodeType::Undefined:
-      break;
-  }
-  return "nothing";
-}
-
-int LineOf(const YAML::Node& node) {
-  return node.Mark().is_null() ? 0 : node.Mark().line + 1;
-}
-
-// True when `key` is `prefix` or lies under it ("a.b" and "a[0]" lie under "a").
-bool IsUnder(std::string_view key, std::string_view prefix) {
-  if (prefix.empty() || !key.starts_with(prefix)) return false;
-  if (key.size() == prefix.size()) return true;
-  const char next = key[prefix.size()];
-  return next == '.' || next == '[';
+// An override blamed for an error must share a key with it; an empty key shares none.
+bool IsUnderKey(std::string_view key, std::string_view prefix) {
+  return !prefix.empty() && IsUnder(key, prefix);
 }
 
 // The scenario reader's canonical form of an override key ("a.0.b" and "a[0].b" -> "a[0].b"),
@@ -733,8 +699,8 @@ class ExperimentReader {
       for (auto it = all.rbegin(); it != all.rend() && culprit == nullptr; ++it) {
         const std::string_view key_text = std::string_view(it->text).substr(0, it->text.find('='));
         const std::string canonical = CanonicalOverrideKey(key_text);
-        if (IsUnder(e.key(), canonical) || IsUnder(canonical, e.key()) || e.key() == key_text ||
-            e.key() == it->text) {
+        if (IsUnderKey(e.key(), canonical) || IsUnderKey(canonical, e.key()) ||
+            e.key() == key_text || e.key() == it->text) {
           culprit = &*it;
         }
       }

@@ -29,66 +29,29 @@
 #include "rotorlab/config/config_error.h"
 #include "rotorlab/config/kinds.h"
 #include "rotorlab/config/params_fields.h"
+#include "rotorlab/config/yaml_text.h"
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/dynamics/quadrotor_params.h"
 
 namespace rotorlab {
 namespace {
 
+using config_internal::Describe;
 using config_internal::EnumNames;
 using config_internal::HasFields;
+using config_internal::IndexKey;
+using config_internal::IsUnder;
+using config_internal::JoinKey;
+using config_internal::JoinNames;
 using config_internal::KeyCollector;
 using config_internal::VisitFields;
 
 constexpr std::string_view kOverrideSource = "--set";
 
-std::string JoinKey(std::string_view path, std::string_view name) {
-  if (path.empty()) return std::string(name);
-  return fmt::format("{}.{}", path, name);
-}
-
-std::string IndexKey(std::string_view path, std::size_t index) {
-  return fmt::format("{}[{}]", path, index);
-}
-
-// True when `key` is `prefix` or lies under it ("a.b" and "a[0]" lie under "a").
-bool IsUnder(std::string_view key, std::string_view prefix) {
-  if (!key.starts_with(prefix)) return false;
-  if (key.size() == prefix.size()) return true;
-  const char next = key[prefix.size()];
-  return next == '.' || next == '[';
-}
-
 // The key one level up: "a.b[2]" -> "a.b" -> "a" -> "".
 std::string_view ParentKey(std::string_view key) {
   const std::size_t pos = key.find_last_of(".[");
   return pos == std::string_view::npos ? std::string_view{} : key.substr(0, pos);
-}
-
-std::string Describe(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Null:
-      return "null";
-    case YAML::NodeType::Scalar:
-      return fmt::format("'{}'", node.Scalar());
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Map:
-      return "a mapping";
-    case YAML::NodeType::Undefined:
-      break;
-  }
-  return "nothing";
-}
-
-template <class Names>
-std::string JoinNames(const Names& names) {
-  std::string out;
-  for (const auto& name : names) {
-    if (!out.empty()) out += ", ";
-    out += name;
-  }
-  return out;
 }
 
 // ---- scalars (YAML 1.2 core schema, stricter: quoted text is never a number) ----
@@ -621,7 +584,7 @@ ScenarioParams ParseScenario(std::string_view yaml_text, std::string_view source
     throw ConfigError(source, 0, "", "empty scenario file");
   }
   if (documents.size() > 1) {
-    throw ConfigError(source, documents[1].Mark().is_null() ? 0 : documents[1].Mark().line + 1, "",
+    throw ConfigError(source, config_internal::LineOf(documents[1]), "",
                       "more than one YAML document (one scenario per file)");
   }
   YAML::Node root = documents[0];

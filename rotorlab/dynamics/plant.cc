@@ -77,11 +77,14 @@ StateVector QuadrotorPlant::HoverState() const {
   return x;
 }
 
+void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h) {
+  StepRk4(plant, x, u, h, plant.CalcDerivatives(x, u));
+}
+
 void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h,
-             StateVector* xdot_start) {
+             const StateVector& xdot_start) {
   const double h2 = 0.5 * h;
-  const StateVector k1 = plant.CalcDerivatives(x, u);
-  if (xdot_start) *xdot_start = k1;
+  const StateVector& k1 = xdot_start;
   const StateVector k2 = plant.CalcDerivatives(x + h2 * k1, u);
   const StateVector k3 = plant.CalcDerivatives(x + h2 * k2, u);
   const StateVector k4 = plant.CalcDerivatives(x + h * k3, u);

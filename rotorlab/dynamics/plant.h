@@ -54,11 +54,12 @@ class QuadrotorPlant {
   PlantOptions options_;
 };
 
-// One classical fourth-order Runge-Kutta step of size h with the input held (ZOH). When
-// `xdot_start` is given it receives the first stage, the derivative at the start of the step (the
-// simulator's integrating accelerometer uses it, at no extra cost).
+// One classical fourth-order Runge-Kutta step of size h with the input held (ZOH).
+void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h);
+// The same step when the caller already has the first stage, xdot_start = CalcDerivatives(x, u)
+// (the simulator evaluates it once per step for the log and the integrating accelerometer).
 void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h,
-             StateVector* xdot_start = nullptr);
+             const StateVector& xdot_start);
 
 // Without motor lag the rotors follow the command instantly: copy it into the state.
 void ApplyInstantRotors(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u);

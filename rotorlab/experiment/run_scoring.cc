@@ -3,15 +3,10 @@
 #include <algorithm>
 #include <variant>
 
+#include "rotorlab/core/overloaded.h"
+
 namespace rotorlab {
 namespace {
-
-template <class... Fs>
-struct Overloaded : Fs... {
-  using Fs::operator()...;
-};
-template <class... Fs>
-Overloaded(Fs...) -> Overloaded<Fs...>;
 
 std::optional<double> OnsetOf(const DisturbanceParams& d) {
   return std::visit(
@@ -60,6 +55,7 @@ RunMetricContext MakeRunMetricContext(const ScenarioParams& s) {
   c.disturbance_onset_s = DisturbanceOnset(s);
   // The DO delay is defined for a single step disturbance only.
   if (s.disturbances.size() == 1) c.observer_delay_channel = StepChannelOf(s.disturbances[0]);
+  c.settling_measurable = s.sensors.noise_free;
   c.airframe = AirframeConstants{s.airframe.mass_kg, s.airframe.gravity_mps2,
                                  s.airframe.thrust_coeff, s.airframe.drag_coeff};
   return c;
@@ -67,17 +63,7 @@ RunMetricContext MakeRunMetricContext(const ScenarioParams& s) {
 
 std::vector<NamedMetric> ScoreRun(const ScenarioParams& scenario, const SimLog& log,
                                   const MetricOptions& options) {
-  std::vector<NamedMetric> metrics =
-      ComputeRunMetrics(log, MakeRunMetricContext(scenario), options);
-  // Spec §14 M5: settling is measured on the noise-free variant. With sensor noise the 5-cm floor
-  // is within 3x the estimator's error, so a value would only say the noise happened to stay
-  // small; report "never settles" (undefined) instead.
-  if (!scenario.sensors.noise_free) {
-    for (NamedMetric& m : metrics) {
-      if (m.name == "settling_time_s") m.value.reset();
-    }
-  }
-  return metrics;
+  return ComputeRunMetrics(log, MakeRunMetricContext(scenario), options);
 }
 
 }  // namespace rotorlab

@@ -11,8 +11,8 @@
 //   DO delay channel payload -> z, rotor loss -> pitch (the step channels of spec §13's closed
 //                    forms); otherwise undefined
 //   airframe (M3)    the true airframe (the energy the real rotors spend)
-// settling_time_s is left undefined unless the scenario's sensors are noise-free (spec §14 M5:
-// settling is a noise-free measurement; S7 is the noise-free transient scenario).
+//   settling         measurable only when the sensors are noise-free (spec §14 M5; S7 is the
+//                    noise-free transient scenario)
 
 #include <optional>
 #include <vector>

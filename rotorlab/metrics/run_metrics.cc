@@ -218,9 +218,11 @@ void AddSteadyStateAndTransient(const SimLog& log, const RunMetricContext& conte
       settling = ts && settling ? std::optional<double>(std::max(*settling, *ts)) : std::nullopt;
       overshoot[c] = ComputeStepOvershoot(log, kChannels[c], options, transient);
     }
-    sink.Set("settling_time_s", settling);
+    sink.Set("settling_time_s", context.settling_measurable ? settling : std::nullopt);
   } else {
-    sink.Set("settling_time_s", ComputeTrackingSettlingTime(log, options, transient));
+    sink.Set("settling_time_s", context.settling_measurable
+                                    ? ComputeTrackingSettlingTime(log, options, transient)
+                                    : std::nullopt);
     for (std::size_t c = 0; c < 3; ++c) {
       overshoot[c] = ComputeTrackingOvershoot(log, kChannels[c], options, transient);
     }

@@ -44,6 +44,10 @@ struct RunMetricContext {
   std::optional<DisturbanceChannel> observer_delay_channel;
   // The true airframe, for M3 and the input-ripple scales (undefined without it).
   std::optional<AirframeConstants> airframe;
+  // Spec §14 M5: settling is a noise-free measurement. False for a run with sensor noise, where a
+  // 5-cm floor within 3x the estimator's error would only say the noise happened to stay small:
+  // settling_time_s is then undefined ("never settles").
+  bool settling_measurable = true;
 };
 
 // Throws std::invalid_argument when options.Validate() reports a problem.

@@ -206,9 +206,8 @@ void Simulation::UpdateMotorModel() {
   applied_hat_ = mixer_.Forward(rotor_speed_hat_);
 }
 
-void Simulation::LogRow(SimLog& log, double t) {
+void Simulation::LogRow(SimLog& log, double t, const StateVector& xdot) {
   if (!log.BeginRow()) return;
-  const StateVector xdot = plant_.CalcDerivatives(x_, input_);
   const ChannelDisturbance d = CalcChannelDisturbance(x_, xdot, controller_model_);
   const Vec3 p = Position(x_), v = Velocity(x_), w = BodyRate(x_);
   const Vec4 omega = RotorSpeed(x_);
@@ -281,7 +280,7 @@ bool Simulation::Step(SimLog& log) {
 
   if (n_ >= total_steps_) {
     // Final sample at t = T with the inputs of the last step.
-    if (n_ % log_every_ == 0) LogRow(log, t);
+    if (n_ % log_every_ == 0) LogRow(log, t, plant_.CalcDerivatives(x_, input_));
     status_.exit = SimExit::kCompleted;
     status_.end_time_s = t;
     status_.steps = n_;
@@ -349,13 +348,16 @@ bool Simulation::Step(SimLog& log) {
     if (mix_.saturated) ++saturated_ticks_;
   }
   ApplyInstantRotors(plant_, x_, input_);
+  // The derivative at t_n with this step's inputs: the log's d_* and the accelerometer average use
+  // it, and it is RK4's first stage.
+  xdot_start_ = plant_.CalcDerivatives(x_, input_);
 
   // 5. Log.
-  if (n_ % log_every_ == 0) LogRow(log, t);
+  if (n_ % log_every_ == 0) LogRow(log, t, xdot_start_);
 
   // 6. Integrate to t_n+1.
   StateVector next = x_;
-  StepRk4(plant_, next, input_, h_, &xdot_start_);
+  StepRk4(plant_, next, input_, h_, xdot_start_);
   if (scenario_.sensors.accel_averaging) {
     specific_force_sum_B_ += plant_.CalcSpecificForceB(x_, xdot_start_);
     ++specific_force_count_;

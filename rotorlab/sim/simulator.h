@@ -102,7 +102,7 @@ class Simulation {
   const Command& applied_input_estimate() const { return applied_hat_; }
 
  private:
-  void LogRow(SimLog& log, double t);
+  void LogRow(SimLog& log, double t, const StateVector& xdot);
   void RunOuterEstimation(double t, const Vec3& f_B_true, const std::optional<double>& lidar_z);
   // The specific force the accelerometer sees at an outer tick: the mean over the period just
   // ended (accel_averaging) or the value at t_n.
@@ -145,7 +145,7 @@ class Simulation {
   Vec3 specific_force_sum_B_ = Vec3::Zero();  // Σ f_B over the physics steps since the last
   int specific_force_count_ = 0;              // accelerometer sample (accel_averaging)
   Vec3 euler_at_last_accel_ = Vec3::Zero();   // AHRS reading at the previous outer tick
-  StateVector xdot_start_;                    // first RK4 stage of the current step
+  StateVector xdot_start_;                    // derivative at t_n: RK4's first stage
   std::int64_t n_ = 0;
   SimStatus status_;
   std::int64_t inner_ticks_ = 0;

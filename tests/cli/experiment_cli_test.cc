@@ -16,24 +16,17 @@
 #include <thread>
 #include <vector>
 
+#include "cli_runner.h"
+
 namespace fs = std::filesystem;
 
 extern char** environ;
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using rotorlab::cli_test::Lines;
+using rotorlab::cli_test::ReadFile;
+using rotorlab::cli_test::Result;
 
 int CountFiles(const fs::path& dir, const std::string& name) {
   if (!fs::exists(dir)) return 0;
@@ -44,41 +37,8 @@ int CountFiles(const fs::path& dir, const std::string& name) {
   return n;
 }
 
-int Lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += (c == '\n');
-  return n;
-}
-
-class ExperimentCli : public ::testing::Test {
+class ExperimentCli : public rotorlab::cli_test::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("rotorlab-exp-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  Result Run(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = std::string(ROTORLAB_CLI) + " " + args + " >" + out.string() + " 2>" +
-                            err.string() + " </dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = ReadFile(out);
-    r.err = ReadFile(err);
-    return r;
-  }
-
-  fs::path Write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p;
-  }
-
   // A small experiment: the step scenario (noise-free) and S1 shortened, two controllers, seeds.
   fs::path SmallExperiment(int seeds, double horizon_s) {
     return Write("exp.yaml",
@@ -94,8 +54,6 @@ class ExperimentCli : public ::testing::Test {
                      "scenarios: [s1-paper, s7-step]\n"
                      "controllers: [fsmc, dlsdf]\n");
   }
-
-  fs::path dir_;
 };
 
 TEST_F(ExperimentCli, RunWritesEveryOutput) {

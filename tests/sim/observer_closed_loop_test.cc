@@ -125,59 +125,29 @@ TEST(ObserverClosedForm, NoObserverMeansNoEstimate) {
   EXPECT_LT(MeanOver(log, LogColumn::kZ, 25.0, 30.0), 1.0 - 0.05);
 }
 
-// A stationary vehicle (true state, hover at rest) and a filter whose model matches the sensors
-// exactly (AHRS noise-free so no attitude leakage, q_a = σ_a²): each innovation ν²/S is χ²(1),
-// so the sum over N fixes is χ²(N), mean N, standard deviation √(2N).
-TEST(PositionEstimatorInTheLoop, NormalisedInnovationSquaredInsideChiSquareBounds) {
+// A vehicle hovering at rest on the true state (so the estimator's input is stationary).
+ScenarioParams StationaryHover(const char* name, double horizon_s) {
   ScenarioParams s;
-  s.name = "stationary";
-  s.horizon_s = 62.0;
+  s.name = name;
+  s.horizon_s = horizon_s;
   s.trajectory = HoverParams{Vec3::Zero(), 0.0, 0.0, 1.0};
   s.estimation.state_source = StateSource::kTruth;
-  s.sensors.attitude_sigma_rad = 0.0;
-  s.estimation.position_estimator.accel_noise_scale = 1.0;
   s.rates.log_hz = 10.0;
-  ASSERT_TRUE(s.Validate().empty());
-  auto controller = MakeScenarioController(s);
-  SimLog log(LogCapacity(s));
-  Simulation sim(s, *controller);
-  double sum = 0.0;
-  int n = 0;
-  std::array<double, 3> last_time{-1.0, -1.0, -1.0};
-  while (sim.Step(log)) {
-    for (int axis = 0; axis < 3; ++axis) {
-      const AxisInnovation& inn = sim.estimator().last_innovation(axis);
-      if (!inn.valid || inn.time_s == last_time[axis]) continue;
-      last_time[axis] = inn.time_s;
-      if (inn.time_s < 2.0) continue;  // P converges within a few fixes; skip them
-      sum += inn.nis();
-      ++n;
-    }
-  }
-  ASSERT_EQ(n, 3 * 600);  // 60 s of 10-Hz fixes on three axes
-  const double sd = std::sqrt(2.0 * n);
-  // 3.29 σ: the two-sided 99.9 % interval of the (here nearly normal) χ²(1800).
-  EXPECT_GT(sum, n - 3.29 * sd);
-  EXPECT_LT(sum, n + 3.29 * sd);
-  // The vehicle did not move, so the estimate stays within a few σ of the truth.
-  EXPECT_LT(sim.estimator().p_W().norm(), 0.2);
+  return s;
 }
 
-// The same statistic exposes a mistuned filter: one that trusts the GPS 3× too much (σ 0.03 m
-// against the sensor's 0.10/0.10/0.15 m) has a mean NIS far above the χ² bound.
-TEST(PositionEstimatorInTheLoop, NormalisedInnovationSquaredFlagsAMistunedFilter) {
-  ScenarioParams s;
-  s.name = "stationary-mistuned";
-  s.horizon_s = 32.0;
-  s.trajectory = HoverParams{Vec3::Zero(), 0.0, 0.0, 1.0};
-  s.estimation.state_source = StateSource::kTruth;
-  s.estimation.position_estimator.gps_sigma_m = Vec3::Constant(0.03);
-  s.rates.log_hz = 10.0;
+struct NisTotal {
+  double sum = 0.0;  // Σ ν²/S over the fixes after the first 2 s (P converges within a few)
+  int n = 0;         // fixes counted, all axes
+  Vec3 final_p_hat = Vec3::Zero();
+};
+
+NisTotal RunAndSumNis(const ScenarioParams& s) {
+  EXPECT_TRUE(s.Validate().empty());
   auto controller = MakeScenarioController(s);
   SimLog log(LogCapacity(s));
   Simulation sim(s, *controller);
-  double sum = 0.0;
-  int n = 0;
+  NisTotal total;
   std::array<double, 3> last_time{-1.0, -1.0, -1.0};
   while (sim.Step(log)) {
     for (int axis = 0; axis < 3; ++axis) {
@@ -185,13 +155,40 @@ TEST(PositionEstimatorInTheLoop, NormalisedInnovationSquaredFlagsAMistunedFilter
       if (!inn.valid || inn.time_s == last_time[axis]) continue;
       last_time[axis] = inn.time_s;
       if (inn.time_s < 2.0) continue;
-      sum += inn.nis();
-      ++n;
+      total.sum += inn.nis();
+      ++total.n;
     }
   }
-  ASSERT_EQ(n, 3 * 300);
-  EXPECT_GT(sum, n + 3.29 * std::sqrt(2.0 * n));
-  EXPECT_GT(sum / n, 3.0);
+  total.final_p_hat = sim.estimator().p_W();
+  return total;
+}
+
+// A stationary vehicle and a filter whose model matches the sensors exactly (AHRS noise-free so
+// no attitude leakage, q_a = σ_a²): each innovation ν²/S is χ²(1), so the sum over N fixes is
+// χ²(N), mean N, standard deviation √(2N).
+TEST(PositionEstimatorInTheLoop, NormalisedInnovationSquaredInsideChiSquareBounds) {
+  ScenarioParams s = StationaryHover("stationary", 62.0);
+  s.sensors.attitude_sigma_rad = 0.0;
+  s.estimation.position_estimator.accel_noise_scale = 1.0;
+  const NisTotal nis = RunAndSumNis(s);
+  ASSERT_EQ(nis.n, 3 * 600);  // 60 s of 10-Hz fixes on three axes
+  const double sd = std::sqrt(2.0 * nis.n);
+  // 3.29 σ: the two-sided 99.9 % interval of the (here nearly normal) χ²(1800).
+  EXPECT_GT(nis.sum, nis.n - 3.29 * sd);
+  EXPECT_LT(nis.sum, nis.n + 3.29 * sd);
+  // The vehicle did not move, so the estimate stays within a few σ of the truth.
+  EXPECT_LT(nis.final_p_hat.norm(), 0.2);
+}
+
+// The same statistic exposes a mistuned filter: one that trusts the GPS 3× too much (σ 0.03 m
+// against the sensor's 0.10/0.10/0.15 m) has a mean NIS far above the χ² bound.
+TEST(PositionEstimatorInTheLoop, NormalisedInnovationSquaredFlagsAMistunedFilter) {
+  ScenarioParams s = StationaryHover("stationary-mistuned", 32.0);
+  s.estimation.position_estimator.gps_sigma_m = Vec3::Constant(0.03);
+  const NisTotal nis = RunAndSumNis(s);
+  ASSERT_EQ(nis.n, 3 * 300);
+  EXPECT_GT(nis.sum, nis.n + 3.29 * std::sqrt(2.0 * nis.n));
+  EXPECT_GT(nis.sum / nis.n, 3.0);
 }
 
 // With the estimator as state source and noise-free sensors the controller's view equals the
