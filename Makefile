@@ -23,6 +23,14 @@ run: build
 test: build
 	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
+# The benchmark suite (bench/README.md; never part of build or test): the release build, the
+# median of 5 repetitions into bench/results.json, then the table against issue 8's targets.
+bench: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS) --target rotorlab_bench rotorlab_bench_table rotorlab
+	$(BUILD_DIR)/bin/rotorlab_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+	  --benchmark_out=bench/results.json --benchmark_out_format=json
+	@$(BUILD_DIR)/bin/rotorlab_bench_table bench/results.json
+
 test-asan: setup
 	@cmake --preset asan-ubsan >/dev/null
 	@cmake --build build-asan -j $(JOBS) --target rotorlab_unit_tests
