@@ -1,11 +1,11 @@
 #pragma once
 // Subcommands of the rotorlab CLI. Each Register* adds its CLI11 subcommand; the callback sets the
-// process exit code. Exit codes: 0 success, 1 internal/IO failure, 2 bad input (one line on stderr).
-
-#include <string>
-#include <vector>
+// process exit code. Exit codes: 0 success, 1 internal/IO failure, 2 bad input (one line on
+// stderr).
 
 #include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
 
 #include "rotorlab/sim/scenario.h"
 
@@ -22,6 +22,7 @@ void RegisterAnalyze(CLI::App& app, int& exit_code);
 void RegisterExportFll(CLI::App& app, int& exit_code);
 void RegisterRun(CLI::App& app, int& exit_code);
 void RegisterReproduce(CLI::App& app, int& exit_code);
+void RegisterTune(CLI::App& app, int& exit_code);
 
 // Loads a scenario with --set overrides, switching to `controller` (with its defaults) when it
 // names a different controller than the file. Throws ConfigError for bad input.

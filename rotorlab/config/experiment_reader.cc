@@ -43,7 +43,10 @@ constexpr std::string_view kTopKeys[] = {"name", "description", "seeds",       "
                                          "set",  "scenarios",   "controllers", "studies"};
 constexpr std::string_view kSeedRangeKeys[] = {"first", "count"};
 constexpr std::string_view kScenarioEntryKeys[] = {"builtin", "file", "label", "set"};
-constexpr std::string_view kControllerEntryKeys[] = {"label", "controller", "set"};
+constexpr std::string_view kControllerEntryKeys[] = {"label", "controller", "set", "file"};
+// A controller file (`file:` in a controller entry, e.g. the tuned.yaml of `rotorlab tune`) holds
+// one controller entry; it does not refer to another file.
+constexpr std::string_view kControllerFileKeys[] = {"label", "controller", "set"};
 constexpr std::string_view kStudyKeys[] = {"name", "title", "scenarios", "controllers"};
 
 constexpr ExperimentKeySection kKeySections[] = {
@@ -51,6 +54,7 @@ constexpr ExperimentKeySection kKeySections[] = {
     {"in seeds", kSeedRangeKeys},
     {"in a scenario entry", kScenarioEntryKeys},
     {"in a controller entry", kControllerEntryKeys},
+    {"in a controller file", kControllerFileKeys},
     {"in a study", kStudyKeys},
 };
 
@@ -181,6 +185,19 @@ class ExperimentReader {
   ExperimentReader(std::string source, std::filesystem::path base_dir,
                    const ExperimentLoadOptions& options)
       : source_(std::move(source)), base_dir_(std::move(base_dir)), options_(options) {}
+
+  // The controller labels read so far (after Read(): all of them), in label order.
+  std::vector<ControllerDefinition> ControllerDefinitions() const {
+    std::vector<ControllerDefinition> out;
+    for (const auto& [label, def] : controllers_) {
+      ControllerDefinition d;
+      d.label = label;
+      d.controller = def.controller;
+      for (const Override& o : def.set) d.set.push_back(o.text);
+      out.push_back(std::move(d));
+    }
+    return out;
+  }
 
   ExperimentPlan Read(const YAML::Node& root) {
     const std::vector<Entry> top = MapEntries(root, "", kTopKeys, "at the top level");
@@ -518,6 +535,14 @@ class ExperimentReader {
     } else if (node.IsMap()) {
       const std::vector<Entry> entries =
           MapEntries(node, key, kControllerEntryKeys, "in a controller entry");
+      if (const Entry* file = FindEntry(entries, "file")) {
+        if (const Entry* e = FindEntry(entries, "controller")) {
+          Fail(e->key, JoinKey(key, "controller"),
+               "give either 'file' or 'controller', not both (the file names its controller)");
+        }
+        def = ReadControllerFile(file->value, JoinKey(key, "file"));
+        def.origin = Origin{LineOf(node), key};
+      }
       if (const Entry* e = FindEntry(entries, "controller")) {
         const std::string ckey = JoinKey(key, "controller");
         const std::string name = ReadString(e->value, ckey);
@@ -531,17 +556,83 @@ class ExperimentReader {
       }
       if (const Entry* e = FindEntry(entries, "label")) {
         def.label = ReadLabel(e->value, JoinKey(key, "label"), "label");
-      } else if (!def.controller) {
+      } else if (def.label.empty()) {
         Fail(node, key, "missing required key 'label' (or 'controller')");
       }
-      if (const Entry* e = FindEntry(entries, "set"))
-        def.set = ReadSet(e->value, JoinKey(key, "set"));
+      if (const Entry* e = FindEntry(entries, "set")) {
+        // After a file's own overrides: the entry adjusts what the file holds.
+        std::vector<Override> more = ReadSet(e->value, JoinKey(key, "set"));
+        def.set.insert(def.set.end(), more.begin(), more.end());
+      }
     } else {
       Fail(node, key,
            fmt::format("expected a controller name or a mapping with a 'label', got {}",
                        Describe(node)));
     }
     return Define(controllers_, std::move(def), "controller");
+  }
+
+  // A controller file: its label, controller and overrides, checked like an entry, with errors
+  // naming the file. Its overrides are attributed to the entry's `file` key, which is where the
+  // experiment's own messages (a run's scenario rejecting an override) send the user.
+  ControllerDef ReadControllerFile(const YAML::Node& file_value, const std::string& fkey) {
+    const std::string text = ReadString(file_value, fkey);
+    if (text.empty()) Fail(file_value, fkey, "must not be empty");
+    const std::string path = (base_dir_ / text).lexically_normal().string();
+    const Origin where{LineOf(file_value), fkey};
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      Fail(where, fmt::format("cannot read controller file '{}': {}", path, std::strerror(errno)));
+    }
+    std::stringstream content;
+    content << in.rdbuf();
+    std::vector<YAML::Node> documents;
+    try {
+      documents = YAML::LoadAll(content.str());
+    } catch (const YAML::ParserException& e) {
+      throw ConfigError(path, e.mark.is_null() ? 0 : e.mark.line + 1, "",
+                        fmt::format("YAML syntax error: {}", e.msg));
+    }
+    if (documents.empty() || (documents.size() == 1 && documents[0].IsNull())) {
+      throw ConfigError(path, 0, "", "empty controller file");
+    }
+    if (documents.size() > 1) {
+      throw ConfigError(path, LineOf(documents[1]), "",
+                        "more than one YAML document (one controller per file)");
+    }
+    const YAML::Node& root = documents[0];
+    if (!root.IsMap()) {
+      throw ConfigError(path, LineOf(root), "",
+                        fmt::format("expected a mapping with 'label', 'controller' and 'set', "
+                                    "got {}",
+                                    Describe(root)));
+    }
+    ExperimentReader file_reader(path, base_dir_, options_);
+    return file_reader.ReadControllerFileRoot(root, where);
+  }
+
+  ControllerDef ReadControllerFileRoot(const YAML::Node& root, const Origin& where) const {
+    const std::vector<Entry> entries =
+        MapEntries(root, "", kControllerFileKeys, "in a controller file");
+    ControllerDef def;
+    if (const Entry* e = FindEntry(entries, "controller")) {
+      const std::string name = ReadString(e->value, "controller");
+      if (FindController(name) == nullptr) {
+        Fail(e->value, "controller",
+             fmt::format("unknown controller '{}'; valid names: {}", name, ControllerList()));
+      }
+      def.controller = name;
+      def.controller_origin = where;
+      def.label = name;
+    }
+    if (const Entry* e = FindEntry(entries, "label")) {
+      def.label = ReadLabel(e->value, "label", "label");
+    }
+    if (const Entry* e = FindEntry(entries, "set")) {
+      def.set = ReadSet(e->value, "set");
+      for (Override& o : def.set) o.origin = where;
+    }
+    return def;
   }
 
   // Registers a label; a second definition must be the same as the first.
@@ -738,9 +829,10 @@ std::span<const ExperimentKeySection> ExperimentFileKeys() {
   return kKeySections;
 }
 
-ExperimentPlan ParseExperiment(std::string_view yaml_text, std::string_view source_name,
-                               const std::filesystem::path& base_dir,
-                               const ExperimentLoadOptions& options) {
+ExperimentDefinition ParseExperimentDefinition(std::string_view yaml_text,
+                                               std::string_view source_name,
+                                               const std::filesystem::path& base_dir,
+                                               const ExperimentLoadOptions& options) {
   const std::string source(source_name);
   std::vector<YAML::Node> documents;
   try {
@@ -765,7 +857,11 @@ ExperimentPlan ParseExperiment(std::string_view yaml_text, std::string_view sour
         fmt::format("the top level must be a mapping of keys, got {}", Describe(root)));
   }
   try {
-    return ExperimentReader(source, base_dir, options).Read(root);
+    ExperimentReader reader(source, base_dir, options);
+    ExperimentDefinition out;
+    out.plan = reader.Read(root);
+    out.controllers = reader.ControllerDefinitions();
+    return out;
   } catch (const YAML::Exception& e) {
     // Not expected (node types are checked before they are read), but never let a yaml-cpp
     // exception escape as something other than a ConfigError.
@@ -774,8 +870,14 @@ ExperimentPlan ParseExperiment(std::string_view yaml_text, std::string_view sour
   }
 }
 
-ExperimentPlan LoadExperimentFile(const std::filesystem::path& path,
-                                  const ExperimentLoadOptions& options) {
+ExperimentPlan ParseExperiment(std::string_view yaml_text, std::string_view source_name,
+                               const std::filesystem::path& base_dir,
+                               const ExperimentLoadOptions& options) {
+  return ParseExperimentDefinition(yaml_text, source_name, base_dir, options).plan;
+}
+
+ExperimentDefinition LoadExperimentDefinition(const std::filesystem::path& path,
+                                              const ExperimentLoadOptions& options) {
   const std::string source = path.string();
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -785,11 +887,17 @@ ExperimentPlan LoadExperimentFile(const std::filesystem::path& path,
   text << in.rdbuf();
   if (in.bad()) throw ConfigError(source, 0, "", "cannot read: I/O error");
   const std::filesystem::path dir = path.parent_path();
-  return ParseExperiment(text.str(), source, dir.empty() ? std::filesystem::path(".") : dir,
-                         options);
+  return ParseExperimentDefinition(text.str(), source,
+                                   dir.empty() ? std::filesystem::path(".") : dir, options);
 }
 
-ExperimentPlan LoadBuiltinExperiment(std::string_view name, const ExperimentLoadOptions& options) {
+ExperimentPlan LoadExperimentFile(const std::filesystem::path& path,
+                                  const ExperimentLoadOptions& options) {
+  return LoadExperimentDefinition(path, options).plan;
+}
+
+ExperimentDefinition LoadBuiltinExperimentDefinition(std::string_view name,
+                                                     const ExperimentLoadOptions& options) {
   const BuiltinText* builtin = FindBuiltinExperiment(name);
   if (builtin == nullptr) {
     std::vector<std::string_view> names;
@@ -799,7 +907,12 @@ ExperimentPlan LoadBuiltinExperiment(std::string_view name, const ExperimentLoad
                                   JoinNames(names)));
   }
   // Built-in experiments name built-in scenarios only, so the folder is never used.
-  return ParseExperiment(builtin->yaml, fmt::format("builtin:{}", builtin->name), ".", options);
+  return ParseExperimentDefinition(builtin->yaml, fmt::format("builtin:{}", builtin->name), ".",
+                                   options);
+}
+
+ExperimentPlan LoadBuiltinExperiment(std::string_view name, const ExperimentLoadOptions& options) {
+  return LoadBuiltinExperimentDefinition(name, options).plan;
 }
 
 }  // namespace rotorlab

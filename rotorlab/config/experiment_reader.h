@@ -25,6 +25,21 @@ struct ExperimentLoadOptions {
   std::vector<std::string> overrides;  // --set: applied to every run after the file's own
 };
 
+// A controller label as the experiment defines it (docs/experiment-format.md, "Controller
+// entries"): the controller it resets to (absent: the scenario's own) and its overrides in order,
+// a `file:` entry's contents read in. `rotorlab tune` writes its tuned controller from this.
+struct ControllerDefinition {
+  std::string label;
+  std::optional<std::string> controller;
+  std::vector<std::string> set;  // "dotted.key=value"
+};
+
+// The expanded plan and the definitions of its controller labels (in label order).
+struct ExperimentDefinition {
+  ExperimentPlan plan;
+  std::vector<ControllerDefinition> controllers;
+};
+
 // Reads and expands an experiment file; scenario files it names are relative to its folder.
 ExperimentPlan LoadExperimentFile(const std::filesystem::path& path,
                                   const ExperimentLoadOptions& options = {});
@@ -39,6 +54,16 @@ ExperimentPlan ParseExperiment(std::string_view yaml_text, std::string_view sour
 // that lists the valid ones.
 ExperimentPlan LoadBuiltinExperiment(std::string_view name,
                                      const ExperimentLoadOptions& options = {});
+
+// The same three, with the controller definitions.
+ExperimentDefinition LoadExperimentDefinition(const std::filesystem::path& path,
+                                              const ExperimentLoadOptions& options = {});
+ExperimentDefinition ParseExperimentDefinition(std::string_view yaml_text,
+                                               std::string_view source_name,
+                                               const std::filesystem::path& base_dir,
+                                               const ExperimentLoadOptions& options = {});
+ExperimentDefinition LoadBuiltinExperimentDefinition(std::string_view name,
+                                                     const ExperimentLoadOptions& options = {});
 
 // The keys each part of an experiment file accepts, as the reader's "valid keys" messages list
 // them; tests/config/experiment_reader_test.cc checks docs/experiment-format.md names them all.

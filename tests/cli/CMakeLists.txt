@@ -6,3 +6,7 @@ add_dependencies(test_cli rotorlab)
 rotorlab_add_test(test_cli_experiment SOURCES experiment_cli_test.cc DEPS core LABELS integration)
 target_compile_definitions(test_cli_experiment PRIVATE ROTORLAB_CLI="$<TARGET_FILE:rotorlab>")
 add_dependencies(test_cli_experiment rotorlab)
+# `rotorlab tune`: a detuned SMC on S7 tuned and checked on held-out seeds, its files, bad input.
+rotorlab_add_test(test_cli_tune SOURCES tune_cli_test.cc DEPS core LABELS integration)
+target_compile_definitions(test_cli_tune PRIVATE ROTORLAB_CLI="$<TARGET_FILE:rotorlab>")
+add_dependencies(test_cli_tune rotorlab)

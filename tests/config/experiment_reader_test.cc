@@ -315,7 +315,7 @@ std::vector<BadExperiment> BadExperiments() {
       {"unknown_controller_entry_key",
        kHead + "scenarios: [s1-paper]\ncontrollers:\n  - {label: x, name: smc}\n",
        "exp.yaml:4: controllers[0].name: unknown key; valid keys in a controller entry: label, "
-       "controller, set$"},
+       "controller, set, file$"},
       {"controller_entry_without_label",
        kHead + "scenarios: [s1-paper]\ncontrollers:\n  - {set: [horizon_s=3]}\n",
        "exp.yaml:4: controllers[0]: missing required key 'label' (or 'controller')$"},

@@ -4,3 +4,7 @@ rotorlab_add_test(test_experiment SOURCES run_scoring_test.cc statistics_test.cc
 # Every shipped scenario (S0-S7) with every paper preset, whole runs; reads scenarios/.
 rotorlab_add_test(test_experiment_scenarios SOURCES scenario_presets_test.cc
                   DEPS experiment config LABELS integration)
+# Gain tuning (issue 7): the objective expression, --param, scoring, a short search on 1 or 3
+# threads, the docs; and the experiment reader's controller `file:` entries (the tuned.yaml form).
+rotorlab_add_test(test_tuning SOURCES tuning_test.cc DEPS experiment LABELS unit)
+rotorlab_add_test(test_controller_file SOURCES controller_file_test.cc DEPS config LABELS unit)
