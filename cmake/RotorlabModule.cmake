@@ -35,9 +35,11 @@ function(rotorlab_add_module name)
   rotorlab_target_defaults(rotorlab_${name})
 endfunction()
 
-# rotorlab_add_test(NAME SOURCES ... DEPS ... LABELS unit|property|golden|integration)
+# rotorlab_add_test(NAME SOURCES ... DEPS ... LABELS unit|property|golden|integration [TIMEOUT s])
+# TIMEOUT: CTest's limit for each of its tests (default CTest's own), for tests that start other
+# programs that could hang (mpirun).
 function(rotorlab_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   foreach(dep IN LISTS ARG_DEPS)
     target_link_libraries(${name} PRIVATE rotorlab::${dep})
@@ -52,7 +54,12 @@ function(rotorlab_add_test name)
   if("unit" IN_LIST ARG_LABELS)
     add_dependencies(rotorlab_unit_tests ${name})
   endif()
+  # Each label list stays one argument (a list spliced into PROPERTIES would split it).
+  set(timeout "")
+  if(ARG_TIMEOUT)
+    set(timeout TIMEOUT ${ARG_TIMEOUT})
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       PROPERTIES LABELS "${ARG_LABELS}"
+                       PROPERTIES LABELS "${ARG_LABELS}" ${timeout}
                        DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -16,9 +16,23 @@ set(ROTORLAB_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_rotorlab_build_t
 string(STRIP "${ROTORLAB_CXX_FLAGS}" ROTORLAB_CXX_FLAGS)
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/rotorlab_version.h @ONLY)
 
+# MPI for `rotorlab sweep --mpi` (issue 7): Debian's OpenMPI (libopenmpi-dev). The project enables
+# no C compiler, so the CXX component; only its C API is used (MPI_CXX_SKIP_MPICXX leaves out the
+# deprecated C++ bindings). mpi_world.cc alone includes <mpi.h>, so it alone is compiled with MPI's
+# flags (a private dependency of a static library reaches the executable as a link dependency
+# only); MPI_Init runs only with --mpi.
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_library(rotorlab_cli_mpi STATIC mpi_world.cc)
+target_include_directories(rotorlab_cli_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rotorlab_cli_mpi PRIVATE rotorlab::experiment rotorlab::io MPI::MPI_CXX)
+rotorlab_target_defaults(rotorlab_cli_mpi)
+
 add_executable(rotorlab main.cc cmd_list.cc cmd_validate.cc cmd_simulate.cc cmd_analyze.cc
-                        cmd_export_fll.cc cmd_run.cc progress.cc)
+                        cmd_export_fll.cc cmd_run.cc cmd_sweep.cc cmd_merge.cc
+                        experiment_session.cc progress.cc)
 target_include_directories(rotorlab PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated
                                             ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rotorlab PRIVATE rotorlab::sim rotorlab::experiment rotorlab::config rotorlab::io CLI11::CLI11)
+target_link_libraries(rotorlab PRIVATE rotorlab::sim rotorlab::experiment rotorlab::config rotorlab::io
+                                       CLI11::CLI11 rotorlab_cli_mpi)
 rotorlab_target_defaults(rotorlab)

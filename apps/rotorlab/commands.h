@@ -2,11 +2,13 @@
 // Subcommands of the rotorlab CLI. Each Register* adds its CLI11 subcommand; the callback sets the
 // process exit code. Exit codes: 0 success, 1 internal/IO failure, 2 bad input (one line on stderr).
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "rotorlab/experiment/experiment_plan.h"
 #include "rotorlab/sim/scenario.h"
 
 namespace rotorlab::cli {
@@ -22,10 +24,21 @@ void RegisterAnalyze(CLI::App& app, int& exit_code);
 void RegisterExportFll(CLI::App& app, int& exit_code);
 void RegisterRun(CLI::App& app, int& exit_code);
 void RegisterReproduce(CLI::App& app, int& exit_code);
+void RegisterSweep(CLI::App& app, int& exit_code);
+void RegisterMerge(CLI::App& app, int& exit_code);
 
 // Loads a scenario with --set overrides, switching to `controller` (with its defaults) when it
 // names a different controller than the file. Throws ConfigError for bad input.
 ScenarioParams LoadScenarioWithController(const std::string& file, const std::string& controller,
                                           const std::vector<std::string>& overrides);
+
+// --seeds N >= 1 and --jobs N >= 0 (0: all cores); throws ConfigError naming the flag.
+void CheckSeedsAndJobs(const std::optional<int>& seeds, int jobs);
+
+// An experiment file, or a built-in experiment's name when no such file exists; empty: the
+// built-in `reproduce`. `seeds` replaces the seeds with 1..N; `overrides` are --set values.
+// Throws ConfigError for bad input.
+ExperimentPlan LoadExperimentPlan(const std::string& experiment, const std::optional<int>& seeds,
+                                  const std::vector<std::string>& overrides);
 
 }  // namespace rotorlab::cli

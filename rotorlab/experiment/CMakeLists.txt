@@ -1,7 +1,8 @@
 # Experiments (spec §14, §15): scoring a scenario's run, executing a plan of runs on a thread pool,
-# statistics across seeds. Depends on sim and metrics; no file I/O (the edge writes the results).
+# statistics across seeds, sweeps over a grid and their shards (issue 7). Depends on sim and
+# metrics; no file I/O (the edge writes the results).
 find_package(Threads REQUIRED)
 rotorlab_add_module(experiment
-  SOURCES run_scoring.cc runner.cc statistics.cc summary.cc
+  SOURCES run_scoring.cc runner.cc statistics.cc summary.cc sweep.cc
   DEPS core trajectory disturbance sim metrics
   PUBLIC_LIBS Threads::Threads)

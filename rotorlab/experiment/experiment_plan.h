@@ -29,7 +29,8 @@ struct RunSpec {
   std::string scenario;    // scenario label
   std::string controller;  // controller-variant label
   std::uint64_t seed = 1;
-  ScenarioParams params;  // fully resolved, params.seed == seed
+  ScenarioParams params;       // fully resolved, params.seed == seed
+  std::size_t grid_point = 0;  // a sweep's grid point (experiment/sweep.h); 0 outside sweeps
 };
 
 struct RunGroup {

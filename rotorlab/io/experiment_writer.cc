@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <functional>
 #include <iterator>
 #include <limits>
 #include <optional>
@@ -607,11 +608,14 @@ void WriteComparability(std::string& out, const ExperimentPlan& plan) {
        "qualitative outcome: who deviates, who returns, who stays deviated.");
 }
 
-}  // namespace
+// ------------------------------------------------------------------ metrics.csv
 
-// ------------------------------------------------------------------ public API
+// Appends a sweep's fields after `seed` (each preceded by its ','); null for `rotorlab run`.
+using ExtraFields = std::function<void(const RunRecord&, fmt::memory_buffer&)>;
 
-std::string FormatMetricsCsv(const std::vector<RunRecord>& records) {
+// metrics.csv with `extra_columns` after `seed`; without them the exact bytes of `rotorlab run`.
+std::string MetricsCsv(const std::vector<RunRecord>& records,
+                       const std::vector<std::string>& extra_columns, const ExtraFields& extra) {
   std::vector<const RunRecord*> sorted;
   sorted.reserve(records.size());
   for (const RunRecord& r : records) sorted.push_back(&r);
@@ -627,12 +631,16 @@ std::string FormatMetricsCsv(const std::vector<RunRecord>& records) {
   const std::span<const MetricInfo> table = MetricTable();
   fmt::memory_buffer out;
   auto it = std::back_inserter(out);
-  fmt::format_to(it, "index,scenario,controller,seed,exit_status,divergence_reason,end_time_s");
+  fmt::format_to(it, "index,scenario,controller,seed");
+  for (const std::string& column : extra_columns) fmt::format_to(it, ",{}", column);
+  fmt::format_to(it, ",exit_status,divergence_reason,end_time_s");
   for (const MetricInfo& info : table) fmt::format_to(it, ",{}", info.name);
   out.push_back('\n');
   for (const RunRecord* r : sorted) {
-    fmt::format_to(it, "{},{},{},{},{},{},{}", r->index, r->scenario, r->controller, r->seed,
-                   SimExitName(r->exit), DivergenceReasonName(r->reason), r->end_time_s);
+    fmt::format_to(it, "{},{},{},{}", r->index, r->scenario, r->controller, r->seed);
+    if (extra) extra(*r, out);
+    fmt::format_to(it, ",{},{},{}", SimExitName(r->exit), DivergenceReasonName(r->reason),
+                   r->end_time_s);
     for (std::size_t row = 0; row < table.size(); ++row) {
       out.push_back(',');
       if (const std::optional<double> v = RecordValue(*r, row)) fmt::format_to(it, "{}", *v);
@@ -640,6 +648,14 @@ std::string FormatMetricsCsv(const std::vector<RunRecord>& records) {
     out.push_back('\n');
   }
   return fmt::to_string(out);
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------ public API
+
+std::string FormatMetricsCsv(const std::vector<RunRecord>& records) {
+  return MetricsCsv(records, {}, nullptr);
 }
 
 json RunRecordToJson(const RunRecord& record) {
@@ -761,6 +777,395 @@ std::string FormatSummaryMarkdown(const ExperimentPlan& plan, const ExperimentSu
   WriteAppendix(out, plan, summary);
   WriteComparability(out, plan);
   return out;
+}
+
+// ------------------------------------------------------------------ sweeps
+
+namespace {
+
+const RunSpec& SweepRun(const SweepPlan& sweep, const RunRecord& record) {
+  if (record.index >= sweep.plan.runs.size()) {
+    throw std::invalid_argument(fmt::format("sweep record {} is past the sweep's {} runs",
+                                            record.index, sweep.plan.runs.size()));
+  }
+  return sweep.plan.runs[record.index];
+}
+
+// The scenario labels of the plan's groups, in order of first appearance.
+std::vector<std::string> ScenarioLabels(const ExperimentPlan& plan) {
+  std::vector<std::string> out;
+  for (const RunGroup& g : plan.groups) {
+    if (std::find(out.begin(), out.end(), g.scenario) == out.end()) out.push_back(g.scenario);
+  }
+  return out;
+}
+
+std::string DiffCell(const GroupSummary* g, const std::optional<std::string>& baseline,
+                     std::string_view controller, std::string_view metric) {
+  if (baseline && controller == *baseline) return "baseline";
+  const MetricSummary* ms = g != nullptr ? LookupMetric(*g, metric) : nullptr;
+  if (ms == nullptr || !ms->vs_baseline) return "—";
+  const PairedComparison& p = *ms->vs_baseline;
+  const DiffText d = Diff(p);
+  return fmt::format("{}{} ({})", d.mean, d.interval, Percent(p.win_rate));
+}
+
+// The compact columns shared by the per-point and pooled tables.
+std::string CompactCells(const GroupSummary* g, std::size_t planned,
+                         const std::optional<std::string>& baseline, std::string_view controller) {
+  const bool ran = g != nullptr && g->runs > 0;
+  const std::string failure_rate =
+      ran ? fmt::format("{} ({}/{})", Percent(g->failure_rate), g->failures, g->runs) : "—";
+  std::string cells =
+      fmt::format(" {} | {} | {} | {} | {} |", RunsCell(g, planned), failure_rate,
+                  MetricCell(g, "chattering_pct"), MetricCell(g, "control_energy_excess_pct"),
+                  MetricCell(g, "steady_state_error_m"));
+  if (baseline)
+    cells += fmt::format(" {} |", DiffCell(g, baseline, controller, "steady_state_error_m"));
+  return cells;
+}
+
+std::string CompactHeader(const std::optional<std::string>& baseline) {
+  std::string h =
+      " controller | runs | failure rate | chattering (%) | control input energy (%) | "
+      "steady-state error (m) |";
+  if (baseline) h += fmt::format(" Δ SSE vs {} (m, win rate) |", Code(*baseline));
+  return h;
+}
+
+std::string CompactRule(const std::optional<std::string>& baseline) {
+  return baseline ? "---|---|---|---|---|---|---|" : "---|---|---|---|---|---|";
+}
+
+void WriteSweepHeader(std::string& out, const SweepPlan& sweep, const SweepSummary& summary) {
+  const ExperimentPlan& plan = sweep.plan;
+  const ExperimentSummary& pooled = summary.pooled;
+  Line(out, fmt::format("# Sweep `{}`", plan.name));
+  Line(out);
+  if (!plan.description.empty()) {
+    Line(out, plan.description);
+    Line(out);
+  }
+  if (sweep.grid.empty()) {
+    Line(out, "* Grid: none (one point: the experiment as it is)");
+  } else {
+    std::string axes;
+    for (const GridAxis& axis : sweep.grid) {
+      std::string values;
+      for (const std::string& v : axis.values) {
+        values += fmt::format("{}{}", values.empty() ? "" : ", ", Code(v));
+      }
+      axes += fmt::format("{}{} ∈ {{{}}}", axes.empty() ? "" : " × ", Code(axis.key), values);
+    }
+    Line(out, fmt::format("* Grid: {} ({} points, the first key varying slowest)", axes,
+                          sweep.points()));
+  }
+  Line(out, fmt::format("* Seeds: {} ({} per grid point × scenario × controller)",
+                        SeedList(plan.seeds), plan.seeds.size()));
+  Line(out, fmt::format("* Runs: {} of {} done", pooled.runs_done, pooled.runs_planned));
+  if (pooled.baseline) {
+    Line(out, fmt::format("* Baseline: {} (paired differences are candidate − baseline on the same "
+                          "grid point, scenario and seed)",
+                          Code(*pooled.baseline)));
+  } else {
+    Line(out, "* Baseline: none (no paired differences)");
+  }
+  if (!plan.config_hash.empty()) Line(out, fmt::format("* Config hash: `{}`", plan.config_hash));
+  Line(out);
+  if (pooled.runs_done < pooled.runs_planned) {
+    Line(out, fmt::format("**Incomplete sweep: only {} of {} planned runs are done ({} missing).** "
+                          "Every table below covers the finished runs only. Run the sweep again "
+                          "with `--resume` to finish it.",
+                          pooled.runs_done, pooled.runs_planned,
+                          pooled.runs_planned - pooled.runs_done));
+    Line(out);
+  }
+  Line(out,
+       "Values are the mean ± the half-width of the 95 % confidence interval (Student t) over "
+       "the seeds when n ≥ 2, the plain value when n = 1; \"n/a\" where the metric is undefined "
+       "in every run, \"—\" where no run finished, \"(n = k)\" where only k runs define it. A "
+       "diverged run counts in the failure rate and is left out of every metric's statistics. "
+       "Every statistic of every metric is in summary.json (`grid.points`).");
+  Line(out);
+}
+
+void WriteGridPoints(std::string& out, const SweepPlan& sweep) {
+  if (sweep.grid.empty()) return;
+  Line(out, "## Grid points");
+  Line(out);
+  std::string header = "| grid point |";
+  std::string rule = "|---|";
+  for (const GridAxis& axis : sweep.grid) {
+    header += fmt::format(" {} |", Code(axis.key));
+    rule += "---|";
+  }
+  header += " config hash |";
+  rule += "---|";
+  Line(out, header);
+  Line(out, rule);
+  for (std::size_t p = 0; p < sweep.points(); ++p) {
+    std::string row = fmt::format("| {} |", p);
+    for (const std::string& v : GridPointValues(sweep.grid, p))
+      row += fmt::format(" {} |", Code(v));
+    row += fmt::format(" `{}` |", sweep.point_hashes[p]);
+    Line(out, row);
+  }
+  Line(out);
+  Line(out,
+       "A point's config hash is the one `rotorlab run` gives the experiment with the same "
+       "`--set` values and the point's values added.");
+  Line(out);
+}
+
+void WritePointTables(std::string& out, const SweepPlan& sweep, const SweepSummary& summary) {
+  const ExperimentPlan& plan = sweep.plan;
+  const std::optional<std::string>& baseline = summary.pooled.baseline;
+  std::string grid_header;
+  std::string grid_rule;
+  for (const GridAxis& axis : sweep.grid) {
+    grid_header += fmt::format(" {} |", Code(axis.key));
+    grid_rule += "---|";
+  }
+  for (const std::string& scenario : ScenarioLabels(plan)) {
+    Line(out, fmt::format("## Scenario {} per grid point", Code(scenario)));
+    Line(out);
+    Line(out, fmt::format("| grid point |{}{}", grid_header, CompactHeader(baseline)));
+    Line(out, fmt::format("|---|{}{}", grid_rule, CompactRule(baseline)));
+    for (std::size_t p = 0; p < sweep.points(); ++p) {
+      std::string values;
+      for (const std::string& v : GridPointValues(sweep.grid, p)) {
+        values += fmt::format(" {} |", Code(v));
+      }
+      for (const RunGroup& group : plan.groups) {
+        if (group.scenario != scenario) continue;
+        const GroupSummary* g = LookupGroup(summary.points[p], scenario, group.controller);
+        Line(out, fmt::format("| {} |{} {} |{}", p, values, Code(group.controller),
+                              CompactCells(g, plan.seeds.size(), baseline, group.controller)));
+      }
+    }
+    Line(out);
+  }
+}
+
+void WritePooledTable(std::string& out, const SweepPlan& sweep, const SweepSummary& summary) {
+  const ExperimentPlan& plan = sweep.plan;
+  const std::optional<std::string>& baseline = summary.pooled.baseline;
+  Line(out, "## All grid points pooled");
+  Line(out);
+  Line(out,
+       "Each scenario × controller over every grid point's runs together (summary.json `groups`); "
+       "the paired differences pair the runs on the same grid point and seed.");
+  Line(out);
+  Line(out, fmt::format("| scenario |{}", CompactHeader(baseline)));
+  Line(out, fmt::format("|---|{}", CompactRule(baseline)));
+  for (const RunGroup& group : plan.groups) {
+    const GroupSummary* g = LookupGroup(summary.pooled, group.scenario, group.controller);
+    Line(out, fmt::format(
+                  "| {} | {} |{}", Code(group.scenario), Code(group.controller),
+                  CompactCells(g, sweep.points() * plan.seeds.size(), baseline, group.controller)));
+  }
+  Line(out);
+}
+
+// ---- plan.json reading
+
+[[noreturn]] void PlanFail(std::string_view what) {
+  throw std::runtime_error(fmt::format("sweep plan: {}", what));
+}
+
+const json& PlanField(const json& object, std::string_view key, bool (json::*is)() const,
+                      std::string_view type) {
+  if (!object.is_object()) PlanFail(fmt::format("expected an object around '{}'", key));
+  const auto it = object.find(key);
+  if (it == object.end()) PlanFail(fmt::format("missing field '{}'", key));
+  if (!((*it).*is)()) PlanFail(fmt::format("field '{}' must be {}", key, type));
+  return *it;
+}
+
+std::string PlanString(const json& object, std::string_view key) {
+  return PlanField(object, key, &json::is_string, "a string").get<std::string>();
+}
+
+std::vector<std::string> PlanStrings(const json& object, std::string_view key) {
+  std::vector<std::string> out;
+  for (const json& v : PlanField(object, key, &json::is_array, "an array")) {
+    if (!v.is_string()) PlanFail(fmt::format("field '{}' must hold strings", key));
+    out.push_back(v.get<std::string>());
+  }
+  return out;
+}
+
+std::vector<std::size_t> PlanIndices(const json& object, std::string_view key, std::size_t below) {
+  std::vector<std::size_t> out;
+  for (const json& v : PlanField(object, key, &json::is_array, "an array")) {
+    if (!v.is_number_unsigned() || v.get<std::uint64_t>() >= below) {
+      PlanFail(fmt::format("field '{}' must hold indices below {}", key, below));
+    }
+    out.push_back(static_cast<std::size_t>(v.get<std::uint64_t>()));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string FormatSweepMetricsCsv(const SweepPlan& sweep, const std::vector<RunRecord>& records) {
+  std::vector<std::string> columns = {"grid_point"};
+  for (const GridAxis& axis : sweep.grid) columns.push_back(axis.key);
+  for (const RunRecord& r : records) SweepRun(sweep, r);  // every index checked before writing
+  return MetricsCsv(records, columns, [&](const RunRecord& r, fmt::memory_buffer& out) {
+    const std::size_t point = SweepRun(sweep, r).grid_point;
+    auto it = std::back_inserter(out);
+    fmt::format_to(it, ",{}", point);
+    for (const std::string& v : GridPointValues(sweep.grid, point)) fmt::format_to(it, ",{}", v);
+  });
+}
+
+json SweepSummaryToJson(const SweepPlan& sweep, const SweepSummary& summary) {
+  json out = SummaryToJson(sweep.plan, summary.pooled);
+  json axes = json::array();
+  for (const GridAxis& axis : sweep.grid) {
+    axes.push_back({{"key", axis.key}, {"values", axis.values}});
+  }
+  json points = json::array();
+  for (std::size_t p = 0; p < summary.points.size(); ++p) {
+    const ExperimentSummary& s = summary.points[p];
+    json point = json::object();
+    point["grid_point"] = p;
+    point["values"] = GridPointValues(sweep.grid, p);
+    point["config_hash"] = p < sweep.point_hashes.size() ? json(sweep.point_hashes[p]) : json();
+    point["runs_planned"] = s.runs_planned;
+    point["runs_done"] = s.runs_done;
+    point["groups"] = std::move(SummaryToJson(sweep.plan, s)["groups"]);
+    points.push_back(std::move(point));
+  }
+  out["grid"] = {{"axes", std::move(axes)}, {"points", std::move(points)}};
+  return out;
+}
+
+std::string FormatSweepSummaryMarkdown(const SweepPlan& sweep, const SweepSummary& summary) {
+  std::string out;
+  WriteSweepHeader(out, sweep, summary);
+  WriteGridPoints(out, sweep);
+  WritePointTables(out, sweep, summary);
+  WritePooledTable(out, sweep, summary);
+  WriteComparability(out, sweep.plan);
+  return out;
+}
+
+json SweepPlanToJson(const SweepPlan& sweep) {
+  const ExperimentPlan& plan = sweep.plan;
+  json out = json::object();
+  out["format"] = "rotorlab-sweep-plan-1";
+  out["name"] = plan.name;
+  out["description"] = plan.description;
+  out["config_hash"] = plan.config_hash;
+  out["seeds"] = plan.seeds;
+  out["baseline"] = plan.baseline ? json(*plan.baseline) : json(nullptr);
+  json groups = json::array();
+  for (const RunGroup& g : plan.groups) {
+    groups.push_back({{"scenario", g.scenario}, {"controller", g.controller}});
+  }
+  out["groups"] = std::move(groups);
+  json studies = json::array();
+  for (const ExperimentStudy& s : plan.studies) {
+    studies.push_back({{"name", s.name},
+                       {"title", s.title},
+                       {"scenarios", s.scenarios},
+                       {"controllers", s.controllers},
+                       {"groups", s.groups}});
+  }
+  out["studies"] = std::move(studies);
+  json axes = json::array();
+  for (const GridAxis& axis : sweep.grid) {
+    axes.push_back({{"key", axis.key}, {"values", axis.values}});
+  }
+  out["grid"] = std::move(axes);
+  json points = json::array();
+  const std::size_t seeds = plan.seeds.size();
+  for (std::size_t p = 0; p < sweep.points(); ++p) {
+    json paper = json::array();
+    for (std::size_t g = 0; g < plan.groups.size(); ++g) {
+      const std::size_t first = (p * plan.groups.size() + g) * seeds;
+      bool any = false;
+      for (std::size_t s = 0; s < seeds && first + s < plan.runs.size(); ++s) {
+        any = any || plan.runs[first + s].params.paper_mode;
+      }
+      if (any) paper.push_back(g);
+    }
+    points.push_back({{"grid_point", p},
+                      {"config_hash", sweep.point_hashes[p]},
+                      {"paper_mode_groups", std::move(paper)}});
+  }
+  out["points"] = std::move(points);
+  return out;
+}
+
+SweepPlan SweepPlanFromJson(const json& in) {
+  if (!in.is_object()) PlanFail("expected a JSON object");
+  if (PlanString(in, "format") != "rotorlab-sweep-plan-1") {
+    PlanFail(fmt::format("unknown format '{}' (written by another version of rotorlab?)",
+                         PlanString(in, "format")));
+  }
+  SweepPlan sweep;
+  ExperimentPlan& plan = sweep.plan;
+  plan.name = PlanString(in, "name");
+  plan.description = PlanString(in, "description");
+  plan.config_hash = PlanString(in, "config_hash");
+  for (const json& s : PlanField(in, "seeds", &json::is_array, "an array")) {
+    if (!s.is_number_unsigned()) PlanFail("field 'seeds' must hold positive integers");
+    plan.seeds.push_back(s.get<std::uint64_t>());
+  }
+  if (plan.seeds.empty()) PlanFail("field 'seeds' must not be empty");
+  const json& baseline = PlanField(in, "baseline", &json::is_primitive, "a string or null");
+  if (baseline.is_string()) {
+    plan.baseline = baseline.get<std::string>();
+  } else if (!baseline.is_null()) {
+    PlanFail("field 'baseline' must be a string or null");
+  }
+  for (const json& g : PlanField(in, "groups", &json::is_array, "an array")) {
+    plan.groups.push_back(RunGroup{PlanString(g, "scenario"), PlanString(g, "controller")});
+  }
+  if (plan.groups.empty()) PlanFail("field 'groups' must not be empty");
+  for (const json& s : PlanField(in, "studies", &json::is_array, "an array")) {
+    ExperimentStudy study;
+    study.name = PlanString(s, "name");
+    study.title = PlanString(s, "title");
+    study.scenarios = PlanStrings(s, "scenarios");
+    study.controllers = PlanStrings(s, "controllers");
+    study.groups = PlanIndices(s, "groups", plan.groups.size());
+    plan.studies.push_back(std::move(study));
+  }
+  for (const json& a : PlanField(in, "grid", &json::is_array, "an array")) {
+    GridAxis axis{PlanString(a, "key"), PlanStrings(a, "values")};
+    if (axis.values.empty()) PlanFail(fmt::format("grid key '{}' has no values", axis.key));
+    sweep.grid.push_back(std::move(axis));
+  }
+  const json& points = PlanField(in, "points", &json::is_array, "an array");
+  if (points.size() != GridPointCount(sweep.grid)) {
+    PlanFail(fmt::format("{} points for a grid of {}", points.size(), GridPointCount(sweep.grid)));
+  }
+  const std::size_t seeds = plan.seeds.size();
+  plan.runs.reserve(points.size() * plan.groups.size() * seeds);
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    sweep.point_hashes.push_back(PlanString(points[p], "config_hash"));
+    std::vector<bool> paper(plan.groups.size(), false);
+    for (const std::size_t g : PlanIndices(points[p], "paper_mode_groups", plan.groups.size())) {
+      paper[g] = true;
+    }
+    for (std::size_t g = 0; g < plan.groups.size(); ++g) {
+      for (const std::uint64_t seed : plan.seeds) {
+        RunSpec& run = plan.runs.emplace_back();
+        run.index = plan.runs.size() - 1;
+        run.scenario = plan.groups[g].scenario;
+        run.controller = plan.groups[g].controller;
+        run.seed = seed;
+        run.grid_point = p;
+        run.params.seed = seed;
+        run.params.paper_mode = paper[g];
+      }
+    }
+  }
+  return sweep;
 }
 
 }  // namespace rotorlab::io

@@ -15,6 +15,7 @@
 #include "rotorlab/experiment/experiment_plan.h"
 #include "rotorlab/experiment/runner.h"
 #include "rotorlab/experiment/summary.h"
+#include "rotorlab/experiment/sweep.h"
 
 namespace rotorlab::io {
 
@@ -46,5 +47,34 @@ nlohmann::json SummaryToJson(const ExperimentPlan& plan, const ExperimentSummary
 // (the paper's required performances as PASS / FAIL / n/a per controller), the paired differences
 // against the baseline, an appendix with every metric per group, and a note on comparability.
 std::string FormatSummaryMarkdown(const ExperimentPlan& plan, const ExperimentSummary& summary);
+
+// ------------------------------------------------------------------ sweeps (issue 7)
+// The same files for a sweep (docs/sweeps.md, docs/experiment-output.md). `rotorlab run` never
+// calls these, so its files stay as they were.
+
+// metrics.csv of a sweep: the run columns with, right after `seed`, `grid_point` and one column per
+// grid key (its name as given; the value as given). Throws as FormatMetricsCsv does, and
+// std::invalid_argument for a record whose index is not a run of the sweep.
+std::string FormatSweepMetricsCsv(const SweepPlan& sweep, const std::vector<RunRecord>& records);
+
+// summary.json of a sweep: SummaryToJson's keys for every point's runs pooled (`groups`, paired on
+// grid point and seed), plus `grid`: the axes and, per grid point, its values, config hash, run
+// counts and groups (the same statistics per point).
+nlohmann::json SweepSummaryToJson(const SweepPlan& sweep, const SweepSummary& summary);
+
+// summary.md of a sweep: the header with the grid, a table of the grid points, per scenario one
+// compact table (grid point x controller: runs, failure rate, chattering, control energy,
+// steady-state error, paired difference in SSE), the same table pooled over the grid, and the
+// comparability notes.
+std::string FormatSweepSummaryMarkdown(const SweepPlan& sweep, const SweepSummary& summary);
+
+// plan.json: what `rotorlab merge` rebuilds a sweep's summaries from without the experiment file
+// (labels, seeds, baseline, groups, studies, grid, point hashes, the groups run in paper mode).
+nlohmann::json SweepPlanToJson(const SweepPlan& sweep);
+
+// The inverse: runs carry index, labels, seed, grid point and paper_mode; their other scenario
+// parameters are defaults (a merge needs no more). Throws std::runtime_error naming the field when
+// the file is malformed or inconsistent (counts that do not multiply out).
+SweepPlan SweepPlanFromJson(const nlohmann::json& json);
 
 }  // namespace rotorlab::io

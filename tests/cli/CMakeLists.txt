@@ -6,3 +6,9 @@ add_dependencies(test_cli rotorlab)
 rotorlab_add_test(test_cli_experiment SOURCES experiment_cli_test.cc DEPS core LABELS integration)
 target_compile_definitions(test_cli_experiment PRIVATE ROTORLAB_CLI="$<TARGET_FILE:rotorlab>")
 add_dependencies(test_cli_experiment rotorlab)
+# `rotorlab sweep` / `merge` (issue 7): --jobs, mpirun --mpi and merged shards agree, --resume, bad
+# input. mpirun comes from FindMPI (apps/rotorlab); CTest's timeout guards against a hung mpirun.
+rotorlab_add_test(test_cli_sweep SOURCES sweep_cli_test.cc DEPS core LABELS integration TIMEOUT 180)
+target_compile_definitions(test_cli_sweep PRIVATE ROTORLAB_CLI="$<TARGET_FILE:rotorlab>"
+                                                  ROTORLAB_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+add_dependencies(test_cli_sweep rotorlab)

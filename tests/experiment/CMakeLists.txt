@@ -1,6 +1,10 @@
-# Scoring a scenario's run (the metric context), statistics across seeds and the experiment summary.
-rotorlab_add_test(test_experiment SOURCES run_scoring_test.cc statistics_test.cc summary_test.cc
+# Scoring a scenario's run (the metric context), statistics across seeds, the experiment summary,
+# and sweeps (issue 7: grid parsing and expansion, shard slicing, merge checks, per-point stats).
+rotorlab_add_test(test_experiment
+                  SOURCES run_scoring_test.cc statistics_test.cc summary_test.cc sweep_test.cc
                   DEPS experiment LABELS unit)
+# The result files of a sweep (io): metrics.csv columns, plan.json, summary.json/md, their docs.
+rotorlab_add_test(test_sweep_output SOURCES sweep_output_test.cc DEPS io LABELS unit)
 # Every shipped scenario (S0-S7) with every paper preset, whole runs; reads scenarios/.
 rotorlab_add_test(test_experiment_scenarios SOURCES scenario_presets_test.cc
                   DEPS experiment config LABELS integration)

@@ -1,0 +1,208 @@
+// `rotorlab sweep EXPERIMENT --seeds N [--grid dotted.key=v1,v2,...]... [--set key=value]...
+//                 --out DIR [--jobs N] [--logs] [--resume] [--overwrite] [--quiet]
+//                 [--shard I/N] [--mpi]`
+// (issue 7, docs/sweeps.md): the experiment at every point of the grid, the same outputs as
+// `rotorlab run` plus the statistics per grid point. --shard runs one slice into DIR for
+// `rotorlab merge`; --mpi (under mpirun) splits the runs across the ranks and rank 0 writes.
+//
+// Every grid point's plan is loaded before anything runs, so a value the scenario rejects is one
+// line naming --grid, the key and the value, and nothing is written.
+
+#include <fmt/format.h>
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "experiment_session.h"
+#include "mpi_world.h"
+#include "rotorlab/config/config_error.h"
+#include "rotorlab/experiment/sweep.h"
+
+namespace rotorlab::cli {
+namespace {
+
+constexpr const char* kGridFlag = "--grid";
+
+struct SweepOptions {
+  std::string experiment;
+  std::string out_dir;
+  int jobs = 0;
+  int seeds = 0;
+  std::vector<std::string> grid;
+  std::vector<std::string> overrides;
+  std::string shard;
+  bool logs = false;
+  bool resume = false;
+  bool overwrite = false;
+  bool quiet = false;
+  bool mpi = false;
+};
+
+// A grid point's plan failed to load. The scenario reader names a command-line override "--set";
+// when the key it blames is a grid key the grid is at fault (the --set values alone loaded), so the
+// message names --grid instead; otherwise it names the point.
+[[noreturn]] void RethrowForGrid(const ConfigError& e, const std::vector<GridAxis>& grid,
+                                 std::size_t point) {
+  if (e.file() == "--set" && !e.key().empty()) {
+    for (const GridAxis& axis : grid) {
+      if (KeysOverlap(axis.key, e.key())) throw ConfigError(kGridFlag, 0, e.key(), e.reason());
+    }
+  }
+  throw ConfigError(
+      kGridFlag, 0, "",
+      fmt::format("grid point {} ({}): {}", point, DescribeGridPoint(grid, point), e.what()));
+}
+
+SweepPlan LoadSweep(const SweepOptions& opt, std::optional<Shard>& shard) {
+  CheckSeedsAndJobs(opt.seeds, opt.jobs);
+  std::vector<GridAxis> grid;
+  try {
+    grid = ParseGrid(opt.grid);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(kGridFlag, 0, "", e.what());
+  }
+  for (const GridAxis& axis : grid) {
+    for (const std::string& set : opt.overrides) {
+      if (KeysOverlap(axis.key, set.substr(0, set.find('=')))) {
+        throw ConfigError(kGridFlag, 0, axis.key,
+                          fmt::format("also set by --set {}; give the key in one place", set));
+      }
+    }
+  }
+  if (!opt.shard.empty()) {
+    try {
+      shard = ParseShard(opt.shard);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError("--shard", 0, "", e.what());
+    }
+  }
+
+  // The experiment with the --set values alone first: its own errors keep their own names.
+  ExperimentPlan base = LoadExperimentPlan(opt.experiment, opt.seeds, opt.overrides);
+  std::vector<ExperimentPlan> points;
+  const std::size_t n = GridPointCount(grid);
+  if (grid.empty()) {
+    points.push_back(std::move(base));
+  } else {
+    base = ExperimentPlan();
+    points.reserve(n);
+    for (std::size_t p = 0; p < n; ++p) {
+      std::vector<std::string> overrides = opt.overrides;
+      for (std::string& o : GridPointOverrides(grid, p)) overrides.push_back(std::move(o));
+      try {
+        points.push_back(LoadExperimentPlan(opt.experiment, opt.seeds, overrides));
+      } catch (const ConfigError& e) {
+        RethrowForGrid(e, grid, p);
+      }
+    }
+  }
+  return CombineGridPoints(std::move(points), std::move(grid));
+}
+
+int SweepCommand(const SweepOptions& opt) {
+  std::unique_ptr<MpiWorld> mpi;
+  if (opt.mpi) {
+    try {
+      mpi = std::make_unique<MpiWorld>();
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "rotorlab sweep: --mpi: {}\n", e.what());
+      return kExitFailure;
+    }
+  }
+  const auto say = [&](const std::string& message) {
+    // Every rank finds the same bad input; one of them says so. A rank alone in its trouble (a
+    // file missing on its node) speaks for itself.
+    if (mpi == nullptr || mpi->root()) {
+      fmt::print(stderr, "{}\n", message);
+    } else {
+      fmt::print(stderr, "rotorlab sweep: rank {}: {}\n", mpi->rank(), message);
+    }
+  };
+
+  std::optional<SweepPlan> sweep;
+  std::optional<Shard> shard;
+  int code = kExitOk;
+  std::string message;
+  try {
+    sweep = LoadSweep(opt, shard);
+  } catch (const ConfigError& e) {
+    code = kExitBadInput;
+    message = e.what();
+  } catch (const std::exception& e) {
+    // Caught here so that under MPI every rank still reaches the collectives below.
+    code = kExitFailure;
+    message = fmt::format("rotorlab sweep: {}", e.what());
+  }
+  if (mpi != nullptr) {
+    // Collectives, so every rank calls both whatever its own outcome.
+    const int agreed = mpi->AgreeOnCode(code);
+    const int root_code = mpi->BroadcastInt(code);
+    if (code != kExitOk && (mpi->root() || root_code == kExitOk)) say(message);
+    if (agreed != kExitOk) return agreed;
+    // The same files must give every rank the same runs; a node with other files would merge
+    // results of other runs.
+    std::string hash = sweep->plan.config_hash;
+    mpi->Broadcast(hash);
+    const bool differs = hash != sweep->plan.config_hash;
+    if (differs) {
+      say(fmt::format("loaded config hash {}, rank 0 has {}: the ranks read different files",
+                      sweep->plan.config_hash, hash));
+    }
+    if (mpi->AgreeOnCode(differs ? kExitBadInput : kExitOk) != kExitOk) return kExitBadInput;
+  } else if (code != kExitOk) {
+    say(message);
+    return code;
+  }
+
+  SessionOptions session;
+  session.command = "sweep";
+  session.source = opt.experiment;
+  session.out_dir = opt.out_dir;
+  session.jobs = opt.jobs;
+  session.overrides = opt.overrides;
+  session.logs = opt.logs;
+  session.resume = opt.resume;
+  session.overwrite = opt.overwrite;
+  session.quiet = opt.quiet;
+  SweepSession extras;
+  extras.sweep = &*sweep;
+  extras.shard = shard;
+  extras.mpi = mpi.get();
+  return RunExperimentSession(sweep->plan, session, &extras);
+}
+
+}  // namespace
+
+void RegisterSweep(CLI::App& app, int& exit_code) {
+  auto opt = std::make_shared<SweepOptions>();
+  auto* cmd = app.add_subcommand(
+      "sweep",
+      "Run an experiment at every point of a grid of overrides (x seeds); per-point statistics");
+  cmd->add_option("experiment", opt->experiment,
+                  "experiment YAML file (docs/experiment-format.md) or a built-in name")
+      ->required();
+  cmd->add_option("--seeds", opt->seeds, "seeds 1..N for every grid point")->required();
+  cmd->add_option("--grid", opt->grid,
+                  "a grid axis: dotted.key=v1,v2,... (repeatable; the points are the Cartesian "
+                  "product, the first --grid varying slowest)");
+  cmd->add_option("--set", opt->overrides,
+                  "override a scenario key in every run: dotted.key=value (repeatable)");
+  cmd->add_option("--out", opt->out_dir, "output directory")->required();
+  cmd->add_option("--jobs", opt->jobs, "worker threads (per MPI rank; default: all cores)");
+  cmd->add_option("--shard", opt->shard,
+                  "run only shard I of N (1-based: runs with index % N == I - 1) into DIR; "
+                  "combine the shards with `rotorlab merge`");
+  cmd->add_flag("--mpi", opt->mpi,
+                "split the runs across the ranks of `mpirun -np K`; rank 0 writes the outputs");
+  cmd->add_flag("--logs", opt->logs, "also write each run's log.csv under DIR/runs/");
+  cmd->add_flag("--resume", opt->resume, "keep the finished runs in DIR and run the rest");
+  cmd->add_flag("--overwrite", opt->overwrite, "replace an experiment already in DIR");
+  cmd->add_flag("--quiet", opt->quiet, "no progress output");
+  cmd->callback([opt, &exit_code] { exit_code = SweepCommand(*opt); });
+}
+
+}  // namespace rotorlab::cli

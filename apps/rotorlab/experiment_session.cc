@@ -1,0 +1,419 @@
+#include "experiment_session.h"
+
+#include <fmt/format.h>
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <ctime>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "commands.h"
+#include "progress.h"
+#include "rotorlab/config/scenario_reader.h"
+#include "rotorlab/experiment/runner.h"
+#include "rotorlab/experiment/summary.h"
+#include "rotorlab/io/csv_writer.h"
+#include "rotorlab/io/experiment_writer.h"
+#include "rotorlab/io/file_writer.h"
+#include "rotorlab_version.h"
+
+namespace rotorlab::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void HandleStopSignal(int /*signal*/) {
+  g_stop.store(true);
+  // A second signal ends the process the usual way.
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+nlohmann::json MachineJson() {
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  utsname u{};
+  uname(&u);
+  return {{"hostname", host},
+          {"cores", std::thread::hardware_concurrency()},
+          {"os", fmt::format("{} {} {}", u.sysname, u.release, u.machine)}};
+}
+
+// Labels become folder names; anything but [A-Za-z0-9._-] becomes '_'.
+std::string SafeName(const std::string& label) {
+  std::string out = label;
+  for (char& c : out) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '-';
+    if (!ok) c = '_';
+  }
+  return out;
+}
+
+// Bad input found before anything runs: one line, exit 2.
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Everything one execution needs, in one place for its steps.
+class Session {
+ public:
+  Session(const ExperimentPlan& plan, const SessionOptions& opt, const SweepSession* sweep)
+      : plan_(plan),
+        opt_(opt),
+        sweep_(sweep != nullptr ? sweep->sweep : nullptr),
+        shard_(sweep != nullptr ? sweep->shard : std::nullopt),
+        mpi_(sweep != nullptr ? sweep->mpi : nullptr),
+        writer_(mpi_ == nullptr || mpi_->root()),
+        out_(opt.out_dir),
+        manifest_path_(out_ / "manifest.json"),
+        jobs_(opt.jobs > 0 ? opt.jobs : static_cast<int>(std::thread::hardware_concurrency())) {
+    const Shard shard = shard_.value_or(Shard{});
+    for (const RunSpec& run : plan_.runs) {
+      if (!InShard(run.index, shard)) continue;
+      ++slice_runs_;
+      ++per_scenario_[run.scenario];
+    }
+  }
+
+  int Execute();
+
+ private:
+  bool sweep() const { return sweep_ != nullptr; }
+  fs::path Dir(const RunSpec& run) const { return RunDir(out_, run, sweep()); }
+  int Prepare();
+  nlohmann::json Manifest(const std::string& status) const;
+  void OnRunDone(const RunRecord& record, const SimLog* log);
+  void WriteResults();
+  int Collective(int code) const { return mpi_ != nullptr ? mpi_->BroadcastInt(code) : code; }
+
+  const ExperimentPlan& plan_;
+  const SessionOptions& opt_;
+  const SweepPlan* sweep_;
+  std::optional<Shard> shard_;
+  const MpiWorld* mpi_;
+  bool writer_;  // this process writes the result files (rank 0 under MPI)
+  fs::path out_;
+  fs::path manifest_path_;
+  int jobs_;
+  std::size_t slice_runs_ = 0;  // runs of this shard (all without --shard)
+  std::map<std::string, std::size_t> per_scenario_;
+  std::vector<RunRecord> done_;
+  std::vector<bool> resumed_;
+  std::string started_;
+  std::unique_ptr<ExperimentProgress> progress_;
+};
+
+nlohmann::json Session::Manifest(const std::string& status) const {
+  nlohmann::json studies = nlohmann::json::array();
+  for (const auto& s : plan_.studies) studies.push_back(s.name);
+  nlohmann::json m = {{"experiment", plan_.name},
+                      {"source", opt_.source},
+                      {"config_hash", plan_.config_hash},
+                      {"seeds", plan_.seeds},
+                      {"runs", plan_.runs.size()},
+                      {"groups", plan_.groups.size()},
+                      {"studies", studies},
+                      {"overrides", opt_.overrides},
+                      {"jobs", jobs_},
+                      {"started_utc", started_},
+                      {"status", status}};
+  m.update(BuildAndMachineJson());
+  if (sweep()) {
+    nlohmann::json grid = nlohmann::json::array();
+    for (const GridAxis& axis : sweep_->grid) {
+      grid.push_back({{"key", axis.key}, {"values", axis.values}});
+    }
+    m["command"] = "sweep";
+    m["grid"] = std::move(grid);
+    m["grid_points"] = sweep_->points();
+    m["shard"] = shard_ ? nlohmann::json{{"index", shard_->index}, {"count", shard_->count}}
+                        : nlohmann::json(nullptr);
+    m["shard_runs"] = slice_runs_;
+    m["mpi_ranks"] = mpi_ != nullptr ? mpi_->size() : 1;
+  }
+  return m;
+}
+
+// The folder, on the writing process only: refuse what would lose results, collect what --resume
+// reuses, then write the manifest. Returns an exit code; prints its own message.
+int Session::Prepare() {
+  resumed_.assign(plan_.runs.size(), false);
+  const char* command = opt_.command.c_str();
+  try {
+    // Distinct labels must not share a folder.
+    std::set<fs::path> dirs;
+    for (const RunSpec& run : plan_.runs) {
+      if (!dirs.insert(Dir(run)).second) {
+        throw BadInput(
+            fmt::format("{}: labels '{}' / '{}' map to a folder another run uses; "
+                        "rename one",
+                        opt_.source, run.scenario, run.controller));
+      }
+    }
+    if (fs::exists(manifest_path_)) {
+      if (opt_.overwrite) {
+        fs::remove_all(out_ / "runs");
+        for (const char* f :
+             {"manifest.json", "metrics.csv", "summary.json", "summary.md", "plan.json"}) {
+          fs::remove(out_ / f);
+        }
+      } else if (!opt_.resume) {
+        throw BadInput(
+            fmt::format("{}: already holds an experiment (manifest.json); use --resume "
+                        "to complete it, --overwrite to replace it, or another --out",
+                        out_.string()));
+      } else {
+        const nlohmann::json old = io::ReadJsonFile(manifest_path_);
+        const std::string old_hash = old.value("config_hash", "");
+        if (old_hash != plan_.config_hash) {
+          throw BadInput(fmt::format(
+              "{}: --resume: the folder holds experiment '{}' with config hash {}, this one is "
+              "{}; the resolved runs differ (use --overwrite or another --out)",
+              manifest_path_.string(), old.value("experiment", "?"), old_hash, plan_.config_hash));
+        }
+        const nlohmann::json no_shard(nullptr);
+        const nlohmann::json& old_shard = old.contains("shard") ? old["shard"] : no_shard;
+        const nlohmann::json new_shard = Manifest("")["shard"];
+        if (sweep() && old_shard != new_shard) {
+          const auto name = [](const nlohmann::json& s) {
+            return s.is_object()
+                       ? fmt::format("shard {}/{}", s.value("index", 0), s.value("count", 0))
+                       : std::string("the whole sweep");
+          };
+          throw BadInput(
+              fmt::format("{}: --resume: the folder holds {} of this sweep, not {} "
+                          "(use another --out)",
+                          manifest_path_.string(), name(old_shard), name(new_shard)));
+        }
+      }
+    }
+    if (opt_.resume) {
+      const Shard shard = shard_.value_or(Shard{});
+      for (const RunSpec& run : plan_.runs) {
+        if (!InShard(run.index, shard)) continue;
+        const fs::path result = Dir(run) / "result.json";
+        if (!fs::exists(result)) continue;
+        if (opt_.logs && !fs::exists(Dir(run) / "log.csv")) continue;  // rerun for its log
+        RunRecord record = io::RunRecordFromJson(io::ReadJsonFile(result));
+        if (record.index != run.index || record.scenario != run.scenario ||
+            record.controller != run.controller || record.seed != run.seed) {
+          throw BadInput(fmt::format("{}: belongs to another run (index {}), not to run {}",
+                                     result.string(), record.index, run.index));
+        }
+        resumed_[run.index] = true;
+        done_.push_back(std::move(record));
+      }
+    }
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "rotorlab {}: {}\n", command, e.what());
+    return kExitBadInput;
+  }
+
+  started_ = UtcNow();
+  try {
+    fs::create_directories(out_);
+    // plan.json before the manifest: a folder with a manifest always has its plan.
+    if (sweep()) io::WriteJsonAtomic(out_ / "plan.json", io::SweepPlanToJson(*sweep_));
+    io::WriteJsonAtomic(manifest_path_, Manifest("running"));
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "rotorlab {}: {}\n", command, e.what());
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+// Called once per finished run, serialised: the runner's callback, or under MPI rank 0's for every
+// rank's runs (log null for the other ranks' runs: they wrote their own log.csv). The one place a
+// finished run is handled, for run, reproduce and sweep alike: per-run additions go here.
+void Session::OnRunDone(const RunRecord& record, const SimLog* log) {
+  const RunSpec& run = plan_.runs[record.index];
+  const fs::path dir = Dir(run);
+  if (log != nullptr && opt_.logs) {
+    fs::create_directories(dir);
+    io::WriteLogCsv(*log, dir / "log.csv");
+  }
+  if (!writer_) return;
+  fs::create_directories(dir);
+  io::WriteFileAtomic(dir / "scenario.yaml", DumpScenarioYaml(run.params));
+  io::WriteJsonAtomic(dir / "result.json", io::RunRecordToJson(record));  // completion mark
+  progress_->RunFinished(record.scenario);
+}
+
+// The end of a complete experiment, for run, reproduce and sweep alike: the result files (then
+// Execute writes the manifest that says so). End-of-experiment additions go here.
+void Session::WriteResults() {
+  if (!sweep()) {
+    const ExperimentSummary summary = SummarizeExperiment(plan_, done_);
+    io::WriteFileAtomic(out_ / "metrics.csv", io::FormatMetricsCsv(done_));
+    io::WriteJsonAtomic(out_ / "summary.json", io::SummaryToJson(plan_, summary));
+    io::WriteFileAtomic(out_ / "summary.md", io::FormatSummaryMarkdown(plan_, summary));
+  } else if (!shard_) {
+    const SweepSummary summary = SummarizeSweep(*sweep_, done_);
+    io::WriteFileAtomic(out_ / "metrics.csv", io::FormatSweepMetricsCsv(*sweep_, done_));
+    io::WriteJsonAtomic(out_ / "summary.json", io::SweepSummaryToJson(*sweep_, summary));
+    io::WriteFileAtomic(out_ / "summary.md", io::FormatSweepSummaryMarkdown(*sweep_, summary));
+  }
+  // A shard writes no table: its runs alone would summarise a slice (rotorlab merge combines).
+}
+
+int Session::Execute() {
+  const char* command = opt_.command.c_str();
+  int code = writer_ ? Prepare() : kExitOk;
+  code = Collective(code);
+  if (code != kExitOk) return code;
+  if (mpi_ != nullptr) mpi_->Broadcast(resumed_);
+  if (resumed_.size() != plan_.runs.size()) resumed_.assign(plan_.runs.size(), false);
+
+  std::vector<bool> skip =
+      SliceSkipMask(plan_.runs.size(), shard_.value_or(Shard{}), mpi_ != nullptr ? mpi_->rank() : 0,
+                    mpi_ != nullptr ? mpi_->size() : 1);
+  for (std::size_t i = 0; i < skip.size(); ++i) skip[i] = skip[i] || resumed_[i];
+
+  std::map<std::string, std::size_t> already;
+  for (const RunRecord& r : done_) ++already[r.scenario];
+  progress_ = std::make_unique<ExperimentProgress>(
+      writer_ ? ExperimentProgress::DefaultMode(opt_.quiet) : ExperimentProgress::Mode::kQuiet,
+      slice_runs_, per_scenario_, already);
+
+  g_stop.store(false);
+  auto* old_int = std::signal(SIGINT, HandleStopSignal);
+  auto* old_term = std::signal(SIGTERM, HandleStopSignal);
+  std::string error;
+  std::vector<RunRecord> fresh;
+  const auto on_run_done = [this](const RunRecord& record, const SimLog* log) {
+    OnRunDone(record, log);
+  };
+  if (mpi_ != nullptr) {
+    MpiWorld::Outcome outcome = mpi_->Run(plan_, jobs_, &g_stop, skip, on_run_done);
+    fresh = std::move(outcome.records);
+    error = std::move(outcome.error);
+  } else {
+    RunnerOptions runner;
+    runner.jobs = jobs_;
+    runner.stop = &g_stop;
+    try {
+      fresh = RunPlan(plan_, runner, skip, [&](const RunRecord& record, const SimLog& log) {
+        on_run_done(record, &log);
+      });
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
+  progress_->Finish();
+  if (!writer_) {
+    // Rank 0 reports a failure (this rank's included) and aborts every rank.
+    return Collective(kExitOk);
+  }
+
+  const std::size_t resumed_runs = done_.size();
+  for (auto& r : fresh) done_.push_back(std::move(r));
+  std::sort(done_.begin(), done_.end(),
+            [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
+  const bool complete = done_.size() == slice_runs_;
+
+  if (!error.empty()) {
+    try {
+      nlohmann::json m = Manifest("failed");
+      m["runs_done"] = done_.size();
+      io::WriteJsonAtomic(manifest_path_, m);
+    } catch (const std::exception&) {
+      // The message below matters more; the runs are kept either way.
+    }
+    const std::string message =
+        fmt::format("rotorlab {}: {} ({} of {} runs kept in {})", command, error, done_.size(),
+                    slice_runs_, (out_ / "runs").string());
+    if (mpi_ != nullptr) mpi_->Abort(message);
+    fmt::print(stderr, "{}\n", message);
+    return kExitFailure;
+  }
+  if (!complete) {
+    try {
+      nlohmann::json m = Manifest("interrupted");
+      m["runs_done"] = done_.size();
+      m["ended_utc"] = UtcNow();
+      io::WriteJsonAtomic(manifest_path_, m);
+    } catch (const std::exception& e) {
+      // Caught here so that under MPI every rank still reaches the last collective.
+      fmt::print(stderr, "rotorlab {}: {}\n", command, e.what());
+      return Collective(kExitFailure);
+    }
+    fmt::print(stderr,
+               "rotorlab {}: interrupted: {} of {} runs done and kept; rerun with --resume to "
+               "finish\n",
+               command, done_.size(), slice_runs_);
+    return Collective(kExitInterrupted);
+  }
+
+  try {
+    WriteResults();
+    nlohmann::json m = Manifest("complete");
+    m["runs_done"] = done_.size();
+    m["runs_resumed"] = resumed_runs;
+    m["ended_utc"] = UtcNow();
+    io::WriteJsonAtomic(manifest_path_, m);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "rotorlab {}: {}\n", command, e.what());
+    return Collective(kExitFailure);
+  }
+  std::size_t diverged = 0;
+  for (const auto& r : done_) diverged += r.diverged() ? 1 : 0;
+  if (!opt_.quiet) {
+    if (!sweep()) {
+      fmt::print("{}: {} runs ({} groups x {} seeds), {} diverged -> {}\n", plan_.name,
+                 done_.size(), plan_.groups.size(), plan_.seeds.size(), diverged,
+                 (out_ / "summary.md").string());
+    } else if (!shard_) {
+      fmt::print("{}: {} runs ({} grid points x {} groups x {} seeds), {} diverged -> {}\n",
+                 plan_.name, done_.size(), sweep_->points(), plan_.groups.size(),
+                 plan_.seeds.size(), diverged, (out_ / "summary.md").string());
+    } else {
+      fmt::print(
+          "{}: shard {}/{}: {} of {} runs, {} diverged -> {} (combine the shards with "
+          "rotorlab merge)\n",
+          plan_.name, shard_->index, shard_->count, done_.size(), plan_.runs.size(), diverged,
+          out_.string());
+    }
+  }
+  return Collective(kExitOk);
+}
+
+}  // namespace
+
+std::string UtcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+nlohmann::json BuildAndMachineJson() {
+  return {{"rotorlab_version", ROTORLAB_VERSION}, {"git", ROTORLAB_GIT_DESCRIBE},
+          {"compiler", ROTORLAB_COMPILER},        {"build_type", ROTORLAB_BUILD_TYPE},
+          {"cxx_flags", ROTORLAB_CXX_FLAGS},      {"machine", MachineJson()}};
+}
+
+fs::path RunDir(const fs::path& out, const RunSpec& run, bool sweep) {
+  fs::path dir = out / "runs";
+  if (sweep) dir /= fmt::format("grid-{}", run.grid_point);
+  return dir / SafeName(run.scenario) / SafeName(run.controller) / fmt::format("seed-{}", run.seed);
+}
+
+int RunExperimentSession(const ExperimentPlan& plan, const SessionOptions& opt,
+                         const SweepSession* sweep) {
+  return Session(plan, opt, sweep).Execute();
+}
+
+}  // namespace rotorlab::cli
