@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
   rotorlab::cli::RegisterRun(app, exit_code);
   rotorlab::cli::RegisterReproduce(app, exit_code);
   rotorlab::cli::RegisterTune(app, exit_code);
+  rotorlab::cli::RegisterSweep(app, exit_code);
+  rotorlab::cli::RegisterMerge(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
