@@ -17,8 +17,9 @@ string(STRIP "${ROTORLAB_CXX_FLAGS}" ROTORLAB_CXX_FLAGS)
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/rotorlab_version.h @ONLY)
 
 add_executable(rotorlab main.cc cmd_list.cc cmd_validate.cc cmd_simulate.cc cmd_analyze.cc
-                        cmd_export_fll.cc cmd_run.cc progress.cc)
+                        cmd_export_fll.cc cmd_run.cc cmd_report.cc progress.cc)
 target_include_directories(rotorlab PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated
                                             ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rotorlab PRIVATE rotorlab::sim rotorlab::experiment rotorlab::config rotorlab::io CLI11::CLI11)
+target_link_libraries(rotorlab PRIVATE rotorlab::sim rotorlab::experiment rotorlab::config rotorlab::io rotorlab::report
+                      CLI11::CLI11)
 rotorlab_target_defaults(rotorlab)

@@ -39,6 +39,7 @@
 #include "rotorlab/io/csv_writer.h"
 #include "rotorlab/io/experiment_writer.h"
 #include "rotorlab/io/file_writer.h"
+#include "rotorlab/io/trace_writer.h"
 #include "rotorlab_version.h"
 
 namespace rotorlab::cli {
@@ -58,6 +59,7 @@ struct RunOptions {
   bool resume = false;
   bool overwrite = false;
   bool quiet = false;
+  bool report = false;  // draw the figures and report.html at the end (cmd_report.cc)
 };
 
 std::atomic<bool> g_stop{false};
@@ -178,7 +180,9 @@ int RunExperimentCommand(const RunOptions& opt, const char* command) {
     if (fs::exists(manifest_path)) {
       if (opt.overwrite) {
         fs::remove_all(out / "runs");
-        for (const char* f : {"manifest.json", "metrics.csv", "summary.json", "summary.md"}) {
+        fs::remove_all(out / "figures");
+        for (const char* f :
+             {"manifest.json", "metrics.csv", "summary.json", "summary.md", "report.html"}) {
           fs::remove(out / f);
         }
       } else if (!opt.resume) {
@@ -250,6 +254,7 @@ int RunExperimentCommand(const RunOptions& opt, const char* command) {
       const fs::path dir = RunDir(out, run);
       fs::create_directories(dir);
       if (opt.logs) io::WriteLogCsv(log, dir / "log.csv");
+      if (run.seed == plan.seeds.front()) io::WriteRunTraces(dir, run.params, log);  // figures
       io::WriteFileAtomic(dir / "scenario.yaml", DumpScenarioYaml(run.params));
       io::WriteJsonAtomic(dir / "result.json", io::RunRecordToJson(record));  // completion mark
       progress.RunFinished(record.scenario);
@@ -304,6 +309,7 @@ int RunExperimentCommand(const RunOptions& opt, const char* command) {
     fmt::print("{}: {} runs ({} groups x {} seeds), {} diverged -> {}\n", plan.name, done.size(),
                plan.groups.size(), plan.seeds.size(), diverged, (out / "summary.md").string());
   }
+  if (opt.report) return WriteExperimentReport(out.string(), opt.jobs, "gnuplot", opt.quiet);
   return kExitOk;
 }
 
@@ -330,6 +336,7 @@ void RegisterRun(CLI::App& app, int& exit_code) {
                   "experiment YAML file (docs/experiment-format.md) or a built-in name")
       ->required();
   AddCommonOptions(cmd, *opt);
+  cmd->add_flag("--report", opt->report, "also draw the figures and DIR/report.html at the end");
   cmd->callback([opt, &exit_code] { exit_code = RunExperimentCommand(*opt, "run"); });
 }
 
@@ -338,6 +345,9 @@ void RegisterReproduce(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "reproduce", "Run the paper's experiments (the built-in `reproduce` experiment)");
   AddCommonOptions(cmd, *opt);
+  opt->report = true;
+  cmd->add_flag_callback(
+      "--no-report", [opt] { opt->report = false; }, "skip the figures and DIR/report.html");
   cmd->callback([opt, &exit_code] {
     opt->experiment.clear();
     exit_code = RunExperimentCommand(*opt, "reproduce");

@@ -22,6 +22,11 @@ void RegisterAnalyze(CLI::App& app, int& exit_code);
 void RegisterExportFll(CLI::App& app, int& exit_code);
 void RegisterRun(CLI::App& app, int& exit_code);
 void RegisterReproduce(CLI::App& app, int& exit_code);
+void RegisterReport(CLI::App& app, int& exit_code);
+
+// `rotorlab report DIR` (cmd_report.cc), also the last step of `reproduce` and `run --report`:
+// prints its errors (one line) and returns the exit code.
+int WriteExperimentReport(const std::string& dir, int jobs, const std::string& gnuplot, bool quiet);
 
 // Loads a scenario with --set overrides, switching to `controller` (with its defaults) when it
 // names a different controller than the file. Throws ConfigError for bad input.

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   rotorlab::cli::RegisterExportFll(app, exit_code);
   rotorlab::cli::RegisterRun(app, exit_code);
   rotorlab::cli::RegisterReproduce(app, exit_code);
+  rotorlab::cli::RegisterReport(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -6,3 +6,13 @@ add_dependencies(test_cli rotorlab)
 rotorlab_add_test(test_cli_experiment SOURCES experiment_cli_test.cc DEPS core LABELS integration)
 target_compile_definitions(test_cli_experiment PRIVATE ROTORLAB_CLI="$<TARGET_FILE:rotorlab>")
 add_dependencies(test_cli_experiment rotorlab)
+# `rotorlab report` / `run --report` (issue 6): figures, their data, report.html in headless
+# Chromium. zlib (from libopenmpi-dev's dependencies) lets the test decode the PNGs' pixels.
+find_package(ZLIB)
+rotorlab_add_test(test_cli_report SOURCES report_cli_test.cc DEPS core LABELS integration)
+target_compile_definitions(test_cli_report PRIVATE ROTORLAB_CLI="$<TARGET_FILE:rotorlab>")
+if(ZLIB_FOUND)
+  target_compile_definitions(test_cli_report PRIVATE ROTORLAB_HAVE_ZLIB)
+  target_link_libraries(test_cli_report PRIVATE ZLIB::ZLIB)
+endif()
+add_dependencies(test_cli_report rotorlab)

@@ -214,7 +214,8 @@ TEST_F(ExperimentCli, BadInputIsOneLineAndExitTwo) {
 TEST_F(ExperimentCli, ReproduceShowsThePaperOrdering) {
   const fs::path out = dir_ / "repro";
   const Result r =
-      Run("reproduce --seeds 2 --set horizon_s=40 --set rates.log_hz=500 --quiet --out " +
+      Run("reproduce --seeds 2 --set horizon_s=40 --set rates.log_hz=500 --quiet --no-report "
+          "--out " +
           out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = nlohmann::json::parse(ReadFile(out / "summary.json"));

@@ -1,0 +1,36 @@
+#pragma once
+// `rotorlab report DIR` (issue 6, docs/report.md): an experiment's output folder turned into
+// figures and one HTML page, from the files on disk only (results.h):
+//   DIR/figures/<id>.dat, <id>.gp   each figure's data (numbers copied from the result files) and
+//                                   its gnuplot script, which runs again by hand in that folder
+//   DIR/figures/<id>.png, <id>.svg  the figure, drawn by gnuplot (pngcairo and svg terminals)
+//   DIR/report.html                 the page: summary.md's tables, every figure as inline SVG, the
+//                                   parameters of every group and the manifest
+// The figures are drawn in a fresh folder that replaces figures/ only when every one of them is
+// done, and report.html is written atomically, so a failed report leaves the previous one whole
+// and never touches the experiment's own files.
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace rotorlab::report {
+
+struct ReportOptions {
+  std::string gnuplot = "gnuplot";  // program name (looked up on PATH) or path
+  int jobs = 0;                     // gnuplot processes at once; 0 = hardware threads
+};
+
+struct ReportSummary {
+  std::filesystem::path html;
+  std::size_t figures = 0;
+  std::vector<std::string> notes;     // what the figures leave out, and why
+  std::vector<std::string> warnings;  // gnuplot's warnings, one per line
+};
+
+// Throws ReportInputError (results.h) when DIR is not a complete experiment's folder, ToolError
+// (gnuplot.h) when gnuplot is missing or fails, std::runtime_error for an I/O failure.
+ReportSummary WriteReport(const std::filesystem::path& dir, const ReportOptions& options = {});
+
+}  // namespace rotorlab::report

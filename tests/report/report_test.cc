@@ -1,0 +1,411 @@
+// report/: reading result files, planning the figures from them, the Markdown and SVG handling and
+// the page (issue 6), on hand-built results in memory (no simulation, no gnuplot). The figures'
+// data must repeat the numbers of the files they come from; every controller keeps its colour.
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "rotorlab/control/sliding_mode_params.h"
+#include "rotorlab/core/sim_log.h"
+#include "rotorlab/io/trace_writer.h"
+#include "rotorlab/report/figures.h"
+#include "rotorlab/report/html.h"
+#include "rotorlab/report/results.h"
+
+namespace rotorlab::report {
+namespace {
+
+using nlohmann::json;
+
+// ---------------------------------------------------------------- builders
+
+// A 1-kHz log of `seconds` with smooth, distinct signals per `k` (one per controller).
+SimLog MakeLog(double seconds, double k) {
+  const std::size_t rows = static_cast<std::size_t>(std::lround(seconds * 1000.0)) + 1;
+  SimLog log(rows);
+  for (std::size_t r = 0; r < rows; ++r) {
+    log.BeginRow();
+    const double t = static_cast<double>(r) / 1000.0;
+    for (std::size_t c = 0; c < kLogColumnCount; ++c) log.Set(static_cast<LogColumn>(c), 0.0);
+    log.Set(LogColumn::kT, t);
+    log.Set(LogColumn::kX, std::sin(0.5 * t) + 0.01 * k);
+    log.Set(LogColumn::kY, std::cos(0.5 * t));
+    log.Set(LogColumn::kZ, 0.1 * t);
+    log.Set(LogColumn::kXRef, std::sin(0.5 * t));
+    log.Set(LogColumn::kYRef, std::cos(0.5 * t));
+    log.Set(LogColumn::kZRef, 0.1 * t + 0.02 * k);
+    log.Set(LogColumn::kZHat, 0.1 * t + 0.001);
+    log.Set(LogColumn::kGpsZ, 0.1 * std::floor(10.0 * t) / 10.0);
+    log.Set(LogColumn::kDx, t > 2.0 ? 0.5 : 0.0);
+    log.Set(LogColumn::kDhatX, t > 2.2 ? 0.45 : 0.0);
+    log.Set(LogColumn::kU1, 27.0 + 0.1 * std::sin(40.0 * t));
+    log.Set(LogColumn::kU2, r % 2 == 0 ? k : -k);
+    for (const LogColumn c :
+         {LogColumn::kOmega1, LogColumn::kOmega2, LogColumn::kOmega3, LogColumn::kOmega4}) {
+      log.Set(c, 17.5 + 0.01 * static_cast<double>(r % 7));
+    }
+  }
+  return log;
+}
+
+struct Group {
+  std::string controller;
+  bool traced = true;
+};
+
+// A results folder in memory: one study of `groups` on scenario "s1" (a helix with a disturbance
+// from 2 s), 2 seeds, a metrics.csv row per run and summary statistics for a few metrics.
+Results MakeResults(const std::vector<Group>& groups) {
+  Results r;
+  r.dir = "/nonexistent";
+  r.seeds = {1, 2};
+  json study = {{"name", "st"},
+                {"title", "The study"},
+                {"scenarios", {"s1"}},
+                {"controllers", json::array()}};
+  json summary_groups = json::array();
+  r.metrics.source = "metrics.csv";
+  r.metrics.header = {"index",      "scenario",   "controller",     "seed",           "exit_status",
+                      "end_time_s", "rmse_pos_m", "chattering_pct", "settling_time_s"};
+  std::size_t index = 0;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const Group& g = groups[i];
+    study["controllers"].push_back(g.controller);
+    json metrics = json::object();
+    const double mean = 0.1 * static_cast<double>(i + 1);
+    metrics["rmse_pos_m"] = {{"unit", "m"},
+                             {"better", "lower"},
+                             {"n", 2},
+                             {"mean", mean},
+                             {"ci95", {mean - 0.05, mean + 0.05}}};
+    metrics["chattering_pct"] = {
+        {"unit", "%"}, {"better", "lower"}, {"n", 2}, {"mean", 1.5 * mean}, {"ci95", nullptr}};
+    summary_groups.push_back(
+        {{"scenario", "s1"}, {"controller", g.controller}, {"metrics", metrics}});
+    for (const std::uint64_t seed : r.seeds) {
+      r.metrics.rows.push_back({fmt::format("{}", index++), "s1", g.controller,
+                                fmt::format("{}", seed), "completed", "6", "0.1", "0.2", ""});
+    }
+    GroupRun run;
+    run.scenario = "s1";
+    run.controller = g.controller;
+    run.seed = 1;
+    run.dir = fmt::format("runs/s1/{}/seed-1", g.controller);
+    ScenarioParams params;
+    params.horizon_s = 6.0;
+    params.disturbances.push_back(PaperRandomParams{.start_s = 2.0});
+    params.controller = i == 1 ? DlsdfDefaults() : SmcDefaults();
+    run.params = params;
+    run.scenario_yaml = "name: s1\n";
+    if (g.traced) {
+      const SimLog log = MakeLog(6.0, static_cast<double>(i));
+      run.trace = ParseCsv(io::FormatTraceCsv(log), run.dir / "trace.csv");
+      run.window = ParseCsv(io::FormatTraceWindowCsv(log, io::DefaultTraceWindow(params, 6.0)),
+                            run.dir / "trace_window.csv");
+    } else {
+      run.problems.push_back("runs/s1/x/seed-1/trace.csv is missing");
+    }
+    r.groups.push_back(std::move(run));
+  }
+  r.summary = {{"name", "exp"},
+               {"description", "d"},
+               {"seeds", r.seeds},
+               {"studies", {study}},
+               {"groups", summary_groups}};
+  r.manifest = {{"experiment", "exp"}, {"status", "complete"}, {"seeds", r.seeds}};
+  r.summary_md =
+      "# Experiment `exp`\n\nd\n\n* Seeds: 1, 2\n\n## The study\n\nStudy `st`.\n\n### Scenario "
+      "`s1`\n\n**Table 6 style** (x):\n\n| controller | runs |\n|---|---|\n| `a` | 2 |\n\n"
+      "**Required performance** (Table 2 style):\n\n| requirement | criterion | `a` "
+      "|\n|---|---|---|\n"
+      "| Stable | no diverged run | PASS |\n\n## Appendix: every metric per scenario × "
+      "controller\n\n"
+      "### `s1` × `a`\n\n| metric | unit |\n|---|---|\n| `ise_x` | m^2\\*s |\n\n## "
+      "Comparability\n\n"
+      "* one\n  two\n";
+  return r;
+}
+
+const Figure* Find(const FigurePlan& plan, const std::string& id) {
+  for (const Figure& f : plan.figures) {
+    if (f.id == id) return &f;
+  }
+  return nullptr;
+}
+
+// The blocks of a figure data file: its '#' header comments, then rows of fields.
+struct DataBlock {
+  std::string source;                // first comment
+  std::vector<std::string> columns;  // second comment
+  std::vector<std::vector<std::string>> rows;
+};
+
+std::vector<std::string> Fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    out.push_back(line.substr(start, comma - start));
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
+std::vector<DataBlock> Blocks(const std::string& data) {
+  std::vector<DataBlock> blocks;
+  std::stringstream ss(data);
+  std::string line;
+  int blank = 2;
+  while (std::getline(ss, line)) {
+    if (line.empty()) {
+      ++blank;
+      continue;
+    }
+    if (blank >= 2 && line.starts_with("# ")) {
+      blocks.push_back({line.substr(2), {}, {}});
+      std::getline(ss, line);
+      blocks.back().columns = Fields(line.substr(2));
+    } else {
+      blocks.back().rows.push_back(Fields(line));
+    }
+    blank = 0;
+  }
+  return blocks;
+}
+
+// ---------------------------------------------------------------- CSV
+
+TEST(ReportCsv, ParsesTextFieldsAndRejectsRaggedRows) {
+  const CsvTable t = ParseCsv("a,b,c\n1,,nan\n-0,2.5e-3,x\n", "f.csv");
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0][1], "");
+  EXPECT_EQ(t.Require("c"), 2u);
+  EXPECT_FALSE(t.Find("d"));
+  EXPECT_THROW(t.Require("d"), ReportInputError);
+  EXPECT_FALSE(ParseNumber(t.rows[0][1]));  // undefined
+  EXPECT_TRUE(std::isnan(*ParseNumber(t.rows[0][2])));
+  EXPECT_EQ(*ParseNumber("2.5e-3"), 2.5e-3);
+  EXPECT_FALSE(ParseNumber("x"));
+  EXPECT_FALSE(ParseNumber("1.5m"));
+  try {
+    ParseCsv("a,b\n1,2\n3\n", "runs/t.csv");
+    FAIL() << "ragged row accepted";
+  } catch (const ReportInputError& e) {
+    EXPECT_EQ(std::string(e.what()), "runs/t.csv:3: 1 fields, the header has 2");
+  }
+  EXPECT_THROW(ParseCsv("", "e.csv"), ReportInputError);
+}
+
+// ---------------------------------------------------------------- figures
+
+TEST(PlanFigures, DrawsTheCatalogueForAStudy) {
+  const FigurePlan plan = PlanFigures(MakeResults({{"a"}, {"b"}}));
+  std::set<std::string> ids;
+  for (const Figure& f : plan.figures) {
+    ids.insert(f.id);
+    EXPECT_EQ(f.section, "st/s1") << f.id;
+    EXPECT_NE(f.title.find("s1"), std::string::npos) << f.id;
+    EXPECT_FALSE(f.data.empty()) << f.id;
+    EXPECT_FALSE(f.caption.empty()) << f.id;
+  }
+  // b is dlsdf (the proposed controller, with its LESO): the estimator and observer figures are
+  // its run; a is smc.
+  EXPECT_EQ(ids, (std::set<std::string>{"s1.st.position", "s1.st.metrics", "s1.b.estimator",
+                                        "s1.b.observer", "s1.a.trajectory", "s1.a.inputs",
+                                        "s1.b.trajectory", "s1.b.inputs"}));
+  for (const char* id : {"s1.a.inputs", "s1.b.trajectory", "s1.b.observer"}) {
+    const Figure* f = Find(plan, id);
+    ASSERT_NE(f, nullptr) << id;
+    EXPECT_NE(f->title.find("seed 1"), std::string::npos) << f->title;
+  }
+  const std::string script = FigureScript(*Find(plan, "s1.st.position"));
+  EXPECT_NE(script.find("set output \"s1.st.position.png\""), std::string::npos);
+  EXPECT_NE(script.find("set output \"s1.st.position.svg\""), std::string::npos);
+  EXPECT_NE(script.find("pngcairo"), std::string::npos);
+}
+
+// Every data row of a trace block repeats the trace's text for that row, column by column.
+TEST(PlanFigures, DataFilesRepeatTheTraceNumbers) {
+  const Results results = MakeResults({{"a"}, {"b"}});
+  const FigurePlan plan = PlanFigures(results);
+  int checked = 0;
+  for (const Figure& f : plan.figures) {
+    for (const DataBlock& block : Blocks(f.data)) {
+      const std::size_t colon = block.source.find(": runs/");
+      if (colon == std::string::npos) continue;
+      const std::string file = block.source.substr(colon + 2);
+      const GroupRun* g = nullptr;
+      for (const GroupRun& run : results.groups) {
+        if (file.starts_with(run.dir.string() + "/")) g = &run;
+      }
+      ASSERT_NE(g, nullptr) << block.source;
+      const CsvTable& table = file.ends_with("trace_window.csv") ? *g->window : *g->trace;
+      std::map<std::string, std::size_t> row_of_t;
+      for (std::size_t r = 0; r < table.rows.size(); ++r) row_of_t[table.rows[r][0]] = r;
+      for (const auto& row : block.rows) {
+        ASSERT_EQ(row.size(), block.columns.size()) << f.id;
+        const auto it = row_of_t.find(row[0]);
+        ASSERT_NE(it, row_of_t.end()) << f.id << ": t = " << row[0] << " is not in " << file;
+        for (std::size_t c = 0; c < block.columns.size(); ++c) {
+          if (const auto col = table.Find(block.columns[c])) {
+            EXPECT_EQ(row[c], table.rows[it->second][*col]) << f.id << " " << block.columns[c];
+            ++checked;
+          } else {
+            // The one derived column: the error norm of the same row's numbers.
+            ASSERT_EQ(block.columns[c], "error_norm") << f.id;
+            const auto v = [&](const char* name) {
+              return *ParseNumber(table.rows[it->second][table.Require(name)]);
+            };
+            const double e =
+                std::hypot(v("x_ref") - v("x"), v("y_ref") - v("y"), v("z_ref") - v("z"));
+            EXPECT_NEAR(*ParseNumber(row[c]), e, 1e-5 * (1.0 + e)) << f.id;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(PlanFigures, BarsHoldTheSummaryStatistics) {
+  const Results results = MakeResults({{"a"}, {"b"}});
+  const FigurePlan plan = PlanFigures(results);
+  const Figure* bars = Find(plan, "s1.st.metrics");
+  ASSERT_NE(bars, nullptr);
+  int checked = 0;
+  for (const DataBlock& block : Blocks(bars->data)) {
+    const std::string metric = block.source.substr(0, block.source.find(':'));
+    for (const auto& row : block.rows) {
+      const json& m = (*results.GroupSummary("s1", row[1]))["metrics"];
+      if (!m.contains(metric)) {
+        EXPECT_EQ(row[2], "") << metric;  // undefined: no bar, "n/a"
+        continue;
+      }
+      EXPECT_EQ(row[2], fmt::format("{}", m[metric]["mean"].get<double>())) << metric;
+      if (m[metric]["ci95"].is_null()) {
+        EXPECT_EQ(row[3], "");
+      } else {
+        EXPECT_EQ(row[3], fmt::format("{}", m[metric]["ci95"][0].get<double>()));
+        EXPECT_EQ(row[4], fmt::format("{}", m[metric]["ci95"][1].get<double>()));
+      }
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 4);  // two metrics of the summary x two controllers
+  EXPECT_NE(bars->body.find("set label 10 \"n/a\""), std::string::npos);
+}
+
+TEST(PlanFigures, EveryControllerKeepsItsColour) {
+  const Results results = MakeResults({{"a"}, {"b"}, {"c"}});
+  const FigurePlan plan = PlanFigures(results);
+  std::set<std::string> colours;
+  for (const char* c : {"a", "b", "c"}) {
+    const std::string colour = ControllerColour(results, c);
+    EXPECT_TRUE(colours.insert(colour).second) << c;
+    // Wherever a line is titled with the controller, it is drawn in its colour.
+    for (const Figure& f : plan.figures) {
+      std::stringstream body(f.body);
+      std::string line;
+      while (std::getline(body, line)) {
+        if (line.find(fmt::format("title \"{}\"", c)) == std::string::npos) continue;
+        EXPECT_NE(line.find(fmt::format("lc rgb \"{}\"", colour)), std::string::npos)
+            << f.id << ": " << line;
+      }
+    }
+  }
+}
+
+TEST(PlanFigures, AMissingTraceIsANoteNotAGap) {
+  const FigurePlan plan = PlanFigures(MakeResults({{"a"}, {"b", false}}));
+  EXPECT_EQ(Find(plan, "s1.b.inputs"), nullptr);
+  ASSERT_NE(Find(plan, "s1.a.inputs"), nullptr);
+  const Figure* position = Find(plan, "s1.st.position");
+  ASSERT_NE(position, nullptr);
+  EXPECT_EQ(position->body.find("title \"b\""), std::string::npos);
+  bool noted = false;
+  for (const std::string& n : plan.notes)
+    noted = noted || n.find("trace.csv is missing") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
+TEST(PlanFigures, ManyControllersShowTheErrorNormOnly) {
+  std::vector<Group> groups;
+  for (const char* c : {"a", "b", "c", "d", "e"}) groups.push_back({c});
+  const FigurePlan plan = PlanFigures(MakeResults(groups));
+  EXPECT_NE(Find(plan, "s1.st.error"), nullptr);
+  EXPECT_EQ(Find(plan, "s1.st.position"), nullptr);
+  EXPECT_EQ(Find(plan, "s1.a.inputs"), nullptr);
+  EXPECT_NE(Find(plan, "s1.st.metrics"), nullptr);
+}
+
+// ---------------------------------------------------------------- Markdown, SVG, page
+
+TEST(ReportHtml, MarkdownTablesCodeAndLists) {
+  const std::string html = MarkdownToHtml(
+      "# T\n\nA `x<y` and **bold** text\ngoes on.\n\n| a | b |\n|---|---|\n| `p\\|q` | PASS |\n\n"
+      "* one\n  more\n* two\n");
+  EXPECT_NE(html.find("<h1>T</h1>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<p>A <code>x&lt;y</code> and <strong>bold</strong> text goes on.</p>"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<th>a</th><th>b</th>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<td><code>p|q</code></td><td class=\"pass\">PASS</td>"), std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<li>one more</li>\n<li>two</li>"), std::string::npos) << html;
+}
+
+TEST(ReportHtml, InlineSvgPrefixesIdsAndReferences) {
+  const std::string svg =
+      "<?xml version=\"1.0\"?>\n<svg viewBox=\"0 0 10 10\">\n<title>Gnuplot</title>\n<defs><path "
+      "id='gpPt1' d='M0,0'/><clipPath id=\"gpclip1\"/></defs>\n<use xlink:href='#gpPt1' "
+      "stroke='#1f77b4'/><g clip-path=\"url(#gpclip1)\"/></svg>\n";
+  const std::string out = InlineSvg(svg, "f3-", "A & B");
+  EXPECT_EQ(out.find("<?xml"), std::string::npos);
+  EXPECT_TRUE(out.starts_with("<svg role=\"img\""));
+  EXPECT_NE(out.find("id='f3-gpPt1'"), std::string::npos) << out;
+  EXPECT_NE(out.find("href='#f3-gpPt1'"), std::string::npos) << out;
+  EXPECT_NE(out.find("id=\"f3-gpclip1\""), std::string::npos) << out;
+  EXPECT_NE(out.find("url(#f3-gpclip1)"), std::string::npos) << out;
+  EXPECT_NE(out.find("stroke='#1f77b4'"), std::string::npos) << out;  // a colour is no reference
+  EXPECT_NE(out.find("<title>A &amp; B</title>"), std::string::npos) << out;
+}
+
+TEST(ReportHtml, PageHoldsEveryTableAndFigureAndFetchesNothing) {
+  const Results results = MakeResults({{"a"}, {"b"}});
+  const FigurePlan plan = PlanFigures(results);
+  std::vector<std::string> svgs;
+  for (std::size_t i = 0; i < plan.figures.size(); ++i) {
+    svgs.push_back(fmt::format("<svg viewBox=\"0 0 1 1\"><title>f{}</title></svg>", i));
+  }
+  const std::string html = FormatReportHtml(results, plan, svgs);
+  for (const char* id :
+       {"id=\"table6-st-s1\"", "id=\"table2-st-s1\"", "id=\"stats-s1.a\"", "id=\"study-st\"",
+        "id=\"study-st-s1\"", "id=\"parameters\"", "id=\"manifest\"", "id=\"manifest-table\"",
+        "id=\"figures\"", "id=\"appendix\"", "id=\"controller-colours\""}) {
+    EXPECT_NE(html.find(id), std::string::npos) << id;
+  }
+  for (const Figure& f : plan.figures) {
+    const std::size_t at = html.find(fmt::format("<figure class=\"fig\" id=\"fig-{}\">", f.id));
+    ASSERT_NE(at, std::string::npos) << f.id;
+    // Its figure sits inside the scenario's section, before the appendix.
+    EXPECT_GT(at, html.find("id=\"study-st-s1\""));
+    EXPECT_LT(at, html.find("id=\"appendix\""));
+  }
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  EXPECT_EQ(html.find("src="), std::string::npos);
+  EXPECT_EQ(html.find("url(http"), std::string::npos);
+  EXPECT_EQ(html.find("@import"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"pass\">PASS</td>"), std::string::npos);
+  EXPECT_NE(html.find("<li>one two</li>"), std::string::npos);  // Comparability, continued line
+}
+
+}  // namespace
+}  // namespace rotorlab::report
