@@ -30,9 +30,9 @@ rotorlab_target_defaults(rotorlab_cli_mpi)
 
 add_executable(rotorlab main.cc cmd_list.cc cmd_validate.cc cmd_simulate.cc cmd_analyze.cc
                         cmd_export_fll.cc cmd_run.cc cmd_sweep.cc cmd_merge.cc cmd_tune.cc
-                        experiment_session.cc progress.cc)
+                        cmd_report.cc experiment_session.cc progress.cc)
 target_include_directories(rotorlab PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated
                                             ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotorlab PRIVATE rotorlab::sim rotorlab::experiment rotorlab::config rotorlab::io
-                                       rotorlab::optim CLI11::CLI11 rotorlab_cli_mpi)
+                                       rotorlab::report rotorlab::optim CLI11::CLI11 rotorlab_cli_mpi)
 rotorlab_target_defaults(rotorlab)

@@ -1,6 +1,8 @@
 // `rotorlab run EXPERIMENT --out DIR [--jobs N] [--logs] [--resume] [--overwrite] [--quiet]
 //                         [--seeds N] [--set key=value]...`
-// `rotorlab reproduce --out DIR [...the same options]`: the built-in `reproduce` experiment.
+//                         [--report]
+// `rotorlab reproduce --out DIR [...the same options] [--no-report]`: the built-in `reproduce`
+// experiment, ending with `rotorlab report DIR`.
 //
 // The output folder, --resume, --overwrite and Ctrl-C are experiment_session.h's, shared with
 // `rotorlab sweep`; this file reads the options and loads the plan.
@@ -33,6 +35,7 @@ struct RunOptions {
   bool resume = false;
   bool overwrite = false;
   bool quiet = false;
+  bool report = false;  // draw the figures and report.html at the end (cmd_report.cc)
 };
 
 int RunExperimentCommand(const RunOptions& opt, const char* command) {
@@ -54,7 +57,10 @@ int RunExperimentCommand(const RunOptions& opt, const char* command) {
   session.resume = opt.resume;
   session.overwrite = opt.overwrite;
   session.quiet = opt.quiet;
-  return RunExperimentSession(plan, session);
+  session.traces = true;
+  const int code = RunExperimentSession(plan, session);
+  if (code != kExitOk || !opt.report) return code;
+  return WriteExperimentReport(opt.out_dir, opt.jobs, "gnuplot", opt.quiet);
 }
 
 void AddCommonOptions(CLI::App* cmd, RunOptions& opt) {
@@ -103,6 +109,7 @@ void RegisterRun(CLI::App& app, int& exit_code) {
                   "experiment YAML file (docs/experiment-format.md) or a built-in name")
       ->required();
   AddCommonOptions(cmd, *opt);
+  cmd->add_flag("--report", opt->report, "also draw the figures and DIR/report.html at the end");
   cmd->callback([opt, &exit_code] { exit_code = RunExperimentCommand(*opt, "run"); });
 }
 
@@ -111,6 +118,9 @@ void RegisterReproduce(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "reproduce", "Run the paper's experiments (the built-in `reproduce` experiment)");
   AddCommonOptions(cmd, *opt);
+  opt->report = true;
+  cmd->add_flag_callback(
+      "--no-report", [opt] { opt->report = false; }, "skip the figures and DIR/report.html");
   cmd->callback([opt, &exit_code] {
     opt->experiment.clear();
     exit_code = RunExperimentCommand(*opt, "reproduce");

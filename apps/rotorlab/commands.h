@@ -27,6 +27,11 @@ void RegisterReproduce(CLI::App& app, int& exit_code);
 void RegisterTune(CLI::App& app, int& exit_code);
 void RegisterSweep(CLI::App& app, int& exit_code);
 void RegisterMerge(CLI::App& app, int& exit_code);
+void RegisterReport(CLI::App& app, int& exit_code);
+
+// `rotorlab report DIR` (cmd_report.cc), also the last step of `reproduce` and `run --report`:
+// prints its errors (one line) and returns the exit code.
+int WriteExperimentReport(const std::string& dir, int jobs, const std::string& gnuplot, bool quiet);
 
 // Loads a scenario with --set overrides, switching to `controller` (with its defaults) when it
 // names a different controller than the file. Throws ConfigError for bad input.

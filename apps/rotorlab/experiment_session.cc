@@ -21,6 +21,7 @@
 #include "rotorlab/io/csv_writer.h"
 #include "rotorlab/io/experiment_writer.h"
 #include "rotorlab/io/file_writer.h"
+#include "rotorlab/io/trace_writer.h"
 #include "rotorlab_version.h"
 
 namespace rotorlab::cli {
@@ -162,8 +163,9 @@ int Session::Prepare() {
     if (fs::exists(manifest_path_)) {
       if (opt_.overwrite) {
         fs::remove_all(out_ / "runs");
-        for (const char* f :
-             {"manifest.json", "metrics.csv", "summary.json", "summary.md", "plan.json"}) {
+        fs::remove_all(out_ / "figures");  // no stale report beside new results
+        for (const char* f : {"manifest.json", "metrics.csv", "summary.json", "summary.md",
+                              "plan.json", "report.html"}) {
           fs::remove(out_ / f);
         }
       } else if (!opt_.resume) {
@@ -240,6 +242,10 @@ void Session::OnRunDone(const RunRecord& record, const SimLog* log) {
   if (log != nullptr && opt_.logs) {
     fs::create_directories(dir);
     io::WriteLogCsv(*log, dir / "log.csv");
+  }
+  if (log != nullptr && opt_.traces && run.seed == plan_.seeds.front()) {
+    fs::create_directories(dir);
+    io::WriteRunTraces(dir, run.params, *log);  // what `rotorlab report` draws
   }
   if (!writer_) return;
   fs::create_directories(dir);

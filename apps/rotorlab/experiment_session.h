@@ -7,6 +7,7 @@
 //   runs/<scenario>/<controller>/seed-<n>/result.json   one finished run (written last, atomically)
 //   runs/grid-<p>/<scenario>/...                        the same for a sweep's grid point p
 //   runs/.../log.csv         with --logs
+//   runs/.../trace.csv, trace_window.csv   the first seed's figure traces (run, reproduce)
 //   plan.json                a sweep's plan (what `rotorlab merge` needs), written at the start
 //   metrics.csv, summary.json, summary.md   when every run is done (a shard writes none of them)
 //
@@ -39,6 +40,9 @@ struct SessionOptions {
   bool resume = false;
   bool overwrite = false;
   bool quiet = false;
+  // The first seed of every group writes the figure traces (trace.csv, trace_window.csv) that
+  // `rotorlab report` draws from; run and reproduce do, a sweep does not.
+  bool traces = false;
 };
 
 // A sweep's extras. `shard` and `mpi` are optional.
