@@ -47,6 +47,9 @@ SlidingModeController::SlidingModeController(const SlidingModeParams& params,
 
 void SlidingModeController::DoReset() {
   gains_ = base_gains_;
+  for (int c = 0; c < kSlidingChannelCount; ++c) {
+    scales_[c] = laws::CalcReachingScales(reaching_, gains_[c]);
+  }
   position_error_m_ = 0.0;
   roll_filter_.Reset();
   pitch_filter_.Reset();
@@ -72,6 +75,7 @@ void SlidingModeController::AdaptChannel(int c, double t, double d_hat, double e
       base.lambda * (1.0 + a.gamma_lambda * std::min(std::abs(d_hat) / d_ref, 1.0));
   const double max_step = a.lambda_rate_limit * base.lambda * dt;
   g.lambda += std::clamp(lambda_target - g.lambda, -max_step, max_step);
+  scales_[c] = laws::CalcReachingScales(reaching_, g);
 }
 
 std::unique_ptr<Controller> SlidingModeController::DoClone() const {
@@ -87,9 +91,9 @@ void SlidingModeController::RunOuterLoop(const ControlInput& in) {
   for (int i = 0; i < 3; ++i) {
     AdaptChannel(i, in.t, in.dhat.translational[i], in.dhat_error_bound.translational[i],
                  context_.outer_dt_s);
-    channels_[i] =
-        laws::ComputeSlidingChannel(reaching_, gains_[i], laws::ChannelModel{b_[i], 0.0}, e[i],
-                                    e_dot[i], in.ref.a_W[i], in.dhat.translational[i]);
+    channels_[i] = laws::ComputeSlidingChannel(reaching_, gains_[i], scales_[i],
+                                               laws::ChannelModel{b_[i], 0.0}, e[i], e_dot[i],
+                                               in.ref.a_W[i], in.dhat.translational[i]);
     u[i] = channels_[i].u;
   }
   const double yaw = x.euler.z();
@@ -114,8 +118,10 @@ Command SlidingModeController::DoCompute(const ControlInput& in) {
   roll_cmd_ = roll_filter_.Step(setpoint_.phi_d, h);
   pitch_cmd_ = pitch_filter_.Step(setpoint_.theta_d, h);
 
-  const laws::AttitudeChannelErrors err =
-      laws::CalcAttitudeChannelErrors(x.euler, x.w_B, roll_cmd_, pitch_cmd_, in.ref, coupling_);
+  // One evaluation of the measured attitude's trigonometry for W(η̂) and the thrust compensation.
+  const laws::AttitudeTrig trig = laws::CalcAttitudeTrig(x.euler);
+  const laws::AttitudeChannelErrors err = laws::CalcAttitudeChannelErrors(
+      x.euler, trig, x.w_B, roll_cmd_, pitch_cmd_, in.ref, coupling_);
   const Vec3& f = err.f;
   const Vec3& e = err.e;
   const Vec3& e_dot = err.e_dot;
@@ -125,9 +131,9 @@ Command SlidingModeController::DoCompute(const ControlInput& in) {
   for (int i = 0; i < 3; ++i) {
     const int c = i + 3;
     AdaptChannel(c, in.t, in.dhat.rotational[i], in.dhat_error_bound.rotational[i], h);
-    channels_[c] =
-        laws::ComputeSlidingChannel(reaching_, gains_[c], laws::ChannelModel{b_[c], f[i]}, e[i],
-                                    e_dot[i], r_ddot[i], in.dhat.rotational[i]);
+    channels_[c] = laws::ComputeSlidingChannel(reaching_, gains_[c], scales_[c],
+                                               laws::ChannelModel{b_[c], f[i]}, e[i], e_dot[i],
+                                               r_ddot[i], in.dhat.rotational[i]);
     u[i] = channels_[c].u;
   }
 
@@ -135,8 +141,8 @@ Command SlidingModeController::DoCompute(const ControlInput& in) {
   Command cmd;
   cmd.thrust_N = params_.exact_inverse_mapping
                      ? exact_thrust_N_
-                     : laws::TiltCompensatedThrust(model.mass_kg, setpoint_.vertical_accel,
-                                                   x.euler.x(), x.euler.y(), limits_.min_cos_tilt);
+                     : laws::TiltCompensatedThrustFromCos(model.mass_kg, setpoint_.vertical_accel,
+                                                          trig.cf, trig.ct, limits_.min_cos_tilt);
   const double l = model.arm_length_m;
   cmd.tau_B = Vec3(l * u.x(), l * u.y(), u.z());
   return cmd;

@@ -82,6 +82,8 @@ class SlidingModeController : public Controller {
   // gains the laws use: equal unless the §11.3 adaptation is on.
   std::array<SlidingChannelGains, kSlidingChannelCount> base_gains_;
   std::array<SlidingChannelGains, kSlidingChannelCount> gains_;
+  // CalcReachingScales of gains_[c], kept in step with every change of the gains.
+  std::array<laws::ReachingScales, kSlidingChannelCount> scales_;
   std::array<double, kSlidingChannelCount> b_;
   Vec3 coupling_;  // (a1, a2, a3)
 

@@ -1,9 +1,8 @@
 #include "rotorlab/control/super_twisting_controller.h"
 
-#include "rotorlab/control/laws/attitude_errors.h"
-
 #include <cmath>
 
+#include "rotorlab/control/laws/attitude_errors.h"
 #include "rotorlab/core/rotation.h"
 
 namespace rotorlab {
@@ -79,8 +78,9 @@ Command SuperTwistingController::DoCompute(const ControlInput& in) {
   roll_cmd_ = roll_filter_.Step(setpoint_.phi_d, h);
   pitch_cmd_ = pitch_filter_.Step(setpoint_.theta_d, h);
 
-  const laws::AttitudeChannelErrors err =
-      laws::CalcAttitudeChannelErrors(x.euler, x.w_B, roll_cmd_, pitch_cmd_, in.ref, coupling_);
+  const laws::AttitudeTrig trig = laws::CalcAttitudeTrig(x.euler);
+  const laws::AttitudeChannelErrors err = laws::CalcAttitudeChannelErrors(
+      x.euler, trig, x.w_B, roll_cmd_, pitch_cmd_, in.ref, coupling_);
   const Vec3& f = err.f;
   const Vec3& e = err.e;
   const Vec3& e_dot = err.e_dot;
@@ -94,8 +94,8 @@ Command SuperTwistingController::DoCompute(const ControlInput& in) {
 
   const QuadrotorParams& model = context_.model;
   Command cmd;
-  cmd.thrust_N = laws::TiltCompensatedThrust(model.mass_kg, setpoint_.vertical_accel, x.euler.x(),
-                                             x.euler.y(), limits_.min_cos_tilt);
+  cmd.thrust_N = laws::TiltCompensatedThrustFromCos(model.mass_kg, setpoint_.vertical_accel,
+                                                    trig.cf, trig.ct, limits_.min_cos_tilt);
   const double l = model.arm_length_m;
   cmd.tau_B = Vec3(l * u.x(), l * u.y(), u.z());
   return cmd;

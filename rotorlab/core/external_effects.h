@@ -7,18 +7,24 @@
 namespace rotorlab {
 
 struct SensorFaults {
-  bool gps_outage = false;             // no GPS fix is delivered while true (D6)
-  Vec3 accel_bias_B = Vec3::Zero();    // added to the accelerometer's specific force [m/s^2] (D6)
+  bool gps_outage = false;           // no GPS fix is delivered while true (D6)
+  Vec3 accel_bias_B = Vec3::Zero();  // added to the accelerometer's specific force [m/s^2] (D6)
 };
 
 struct ExternalEffects {
-  Vec3 force_W = Vec3::Zero();          // external force on the centre of mass [N], world frame
-  Vec3 torque_B = Vec3::Zero();         // external torque [N*m], body frame
-  double added_mass_kg = 0.0;           // payload carried on top of the nominal mass (D3)
-  Vec4 rotor_effectiveness = Vec4::Ones();  // eta_i in (0, 1]: thrust and drag scale of rotor i (D4)
+  Vec3 force_W = Vec3::Zero();   // external force on the centre of mass [N], world frame
+  Vec3 torque_B = Vec3::Zero();  // external torque [N*m], body frame
+  double added_mass_kg = 0.0;    // payload carried on top of the nominal mass (D3)
+  // eta_i in (0, 1]: thrust and drag scale of rotor i (D4)
+  Vec4 rotor_effectiveness = Vec4::Ones();
   SensorFaults sensor_faults;
 
-  void Clear() { *this = ExternalEffects{}; }
+  // Back to the defaults, copied from a constant: assigning a fresh temporary made GCC copy it with
+  // loads that straddle the temporary's stores, a store-forwarding stall on every physics step.
+  void Clear() {
+    static const ExternalEffects kDefaults{};
+    *this = kDefaults;
+  }
 };
 
 }  // namespace rotorlab

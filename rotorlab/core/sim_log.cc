@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace rotorlab {
 
 const std::array<LogColumnInfo, kLogColumnCount>& LogColumnTable() {
@@ -65,16 +69,49 @@ const std::array<LogColumnInfo, kLogColumnCount>& LogColumnTable() {
 
 void SimLog::Reserve(std::size_t capacity_rows) {
   capacity_ = capacity_rows;
-  // Reuses the storage when the size is unchanged (an experiment worker's next run): refilling
-  // mapped memory is several times cheaper than faulting in fresh pages.
-  const std::size_t size = capacity_ * kLogColumnCount;
-  if (data_.size() == size) {
-    std::fill(data_.begin(), data_.end(), 0.0);
-  } else {
-    data_.assign(size, 0.0);
-  }
+  stride_ = (capacity_rows + kBlockRows - 1) / kBlockRows * kBlockRows;
+  // Reuses the storage as it is when the size is unchanged (an experiment worker's next run):
+  // faulting in fresh pages, or even refilling them (42 MB for a 100-s run at 1 kHz), costs more
+  // than the scoring of the run. Rows past rows() are never read, and the simulator sets every
+  // column of every row it begins.
+  const std::size_t size = stride_ * kLogColumnCount;
+  if (data_.size() != size) data_.assign(size, 0.0);
   rows_ = 0;
   current_ = 0;
+}
+
+std::size_t SimLog::AppendRows(std::span<const LogRowValues> rows) {
+  const std::size_t n = std::min(rows.size(), capacity_ - rows_);
+  if (n == 0) return 0;
+#if defined(__SSE2__)
+  if (n == kBlockRows && rows_ % kBlockRows == 0) {
+    // One whole line per column: stream it out instead of reading it into the cache first. (No
+    // fence per block: waiting for the lines to drain cost more than the streaming saved.)
+    static_assert(kBlockRows == 8);
+    for (std::size_t c = 0; c < kLogColumnCount; ++c) {
+      double* line = data_.data() + c * stride_ + rows_;
+      for (std::size_t r = 0; r < kBlockRows; r += 2) {
+        _mm_stream_pd(line + r, _mm_set_pd(rows[r + 1].values[c], rows[r].values[c]));
+      }
+    }
+    rows_ += n;
+    current_ = rows_ - 1;
+    return n;
+  }
+#endif
+  for (std::size_t c = 0; c < kLogColumnCount; ++c) {
+    double* out = data_.data() + c * stride_ + rows_;
+    for (std::size_t r = 0; r < n; ++r) out[r] = rows[r].values[c];
+  }
+  rows_ += n;
+  current_ = rows_ - 1;
+  return n;
+}
+
+void SimLog::FenceStreamedRows() const {
+#if defined(__SSE2__)
+  _mm_sfence();
+#endif
 }
 
 }  // namespace rotorlab

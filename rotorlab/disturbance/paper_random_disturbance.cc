@@ -36,8 +36,11 @@ void PaperRandomDisturbance::DoApply(double t, double dt, const StateVector& /*x
   }
 
   if (params_.filter_tau_s > 0.0) {
-    const double gain = -std::expm1(-dt / params_.filter_tau_s);  // 1 - exp(-dt / tau)
-    filtered_ += gain * (held_ - filtered_);
+    if (dt != gain_dt_) {
+      gain_ = -std::expm1(-dt / params_.filter_tau_s);  // 1 - exp(-dt / tau)
+      gain_dt_ = dt;
+    }
+    filtered_ += gain_ * (held_ - filtered_);
   } else {
     filtered_ = held_;
   }

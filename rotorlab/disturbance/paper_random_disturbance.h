@@ -47,6 +47,10 @@ class PaperRandomDisturbance final : public Disturbance {
   long long draws_ = 0;       // held samples taken since onset
   Vec4 held_ = Vec4::Zero();  // current held sample n (x, y, z, psi)
   Vec4 filtered_ = Vec4::Zero();
+  // 1 - exp(-dt/tau) for the dt it was computed for: dt is the same on every step of a run, and
+  // expm1 on every step was a visible part of the step's cost.
+  double gain_dt_ = -1.0;
+  double gain_ = 0.0;
 };
 
 }  // namespace rotorlab

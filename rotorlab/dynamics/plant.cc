@@ -9,8 +9,17 @@ namespace rotorlab {
 QuadrotorPlant::QuadrotorPlant(const QuadrotorParams& params, const PlantOptions& options)
     : params_(params), options_(options) {}
 
-StateVector QuadrotorPlant::CalcDerivatives(const StateVector& x, const PlantInput& u) const {
-  const QuadrotorParams& P = params_;
+namespace {
+
+// The body of both CalcDerivatives overloads, inlined into each. `get_trig` yields the attitude's
+// sin and cos; the plain overload computes them here, after the rotor forces (whose arithmetic
+// then overlaps the library calls) and without passing them through memory: that keeps RK4's
+// stages as fast as they were before the simulator started sharing its first-stage trigonometry.
+template <class GetTrig>
+[[gnu::always_inline]] inline StateVector Derivatives(const QuadrotorParams& P,
+                                                      const PlantOptions& options,
+                                                      const StateVector& x, const PlantInput& u,
+                                                      GetTrig get_trig) {
   const ExternalEffects& fx = u.effects;
 
   // Rotor forces and torques (spec §2.2) from the actual rotor speeds, with effectiveness eta_i.
@@ -22,19 +31,16 @@ StateVector QuadrotorPlant::CalcDerivatives(const StateVector& x, const PlantInp
                    P.drag_coeff * (-w_eff[0] + w_eff[1] - w_eff[2] + w_eff[3]));
 
   // Trigonometry once, shared by the thrust direction and the Euler-rate matrix.
-  const double phi = x[state_index::kEuler], theta = x[state_index::kEuler + 1],
-               psi = x[state_index::kEuler + 2];
-  const double cf = std::cos(phi), sf = std::sin(phi);
-  const double ct = std::cos(theta), st = std::sin(theta);
-  const double cp = std::cos(psi), sp = std::sin(psi);
-  const Vec3 z_B_W(cp * st * cf + sp * sf, sp * st * cf - cp * sf, ct * cf);
+  const EulerTrig trig = get_trig();
+  const double cf = trig.cf, sf = trig.sf, ct = trig.ct, st = trig.st;
+  const Vec3 z_B_W = ThrustDirectionW(trig);
 
   StateVector xdot;
   Position(xdot) = Velocity(x);
   const double m_true = P.mass_kg + fx.added_mass_kg;
   Velocity(xdot) = (U1 * z_B_W + fx.force_W) / m_true - P.gravity_mps2 * Vec3::UnitZ();
 
-  if (options_.motor_lag) {
+  if (options.motor_lag) {
     RotorSpeed(xdot) = (u.rotor_speed_cmd - omega) / P.motor_time_constant_s;
   } else {
     RotorSpeed(xdot).setZero();
@@ -44,7 +50,7 @@ StateVector QuadrotorPlant::CalcDerivatives(const StateVector& x, const PlantInp
   const double p = x[state_index::kBodyRate], q = x[state_index::kBodyRate + 1],
                r = x[state_index::kBodyRate + 2];
   const Vec3 torque = tau_B + fx.torque_B;
-  if (options_.model == PlantModel::kFull) {
+  if (options.model == PlantModel::kFull) {
     // eta' = W(eta) w (spec §2.3); singular at theta = +-pi/2, guarded by CheckDivergence.
     const double sq_cr = sf * q + cf * r;
     Euler(xdot) = Vec3(p + sq_cr * st / ct, cf * q - sf * r, sq_cr / ct);
@@ -66,9 +72,25 @@ StateVector QuadrotorPlant::CalcDerivatives(const StateVector& x, const PlantInp
   return xdot;
 }
 
+}  // namespace
+
+StateVector QuadrotorPlant::CalcDerivatives(const StateVector& x, const PlantInput& u) const {
+  return Derivatives(params_, options_, x, u, [&x] { return CalcEulerTrig(Euler(x)); });
+}
+
+StateVector QuadrotorPlant::CalcDerivatives(const StateVector& x, const PlantInput& u,
+                                            const EulerTrig& trig) const {
+  return Derivatives(params_, options_, x, u, [&trig] { return trig; });
+}
+
 Vec3 QuadrotorPlant::CalcSpecificForceB(const StateVector& x, const StateVector& xdot) const {
+  return CalcSpecificForceB(x, xdot, CalcEulerTrig(Euler(x)));
+}
+
+Vec3 QuadrotorPlant::CalcSpecificForceB(const StateVector& /*x*/, const StateVector& xdot,
+                                        const EulerTrig& trig) const {
   const Vec3 a_W = Velocity(xdot);
-  return RotationZYX(Euler(x)).transpose() * (a_W + params_.gravity_mps2 * Vec3::UnitZ());
+  return RotationZYX(trig).transpose() * (a_W + params_.gravity_mps2 * Vec3::UnitZ());
 }
 
 StateVector QuadrotorPlant::HoverState() const {
@@ -77,18 +99,36 @@ StateVector QuadrotorPlant::HoverState() const {
   return x;
 }
 
+namespace {
+
+// CalcDerivatives with its body inlined into the integrator: a stage's derivative then stays in
+// registers for the next stage, where the returned vector used to be stored and reloaded (its
+// 8-byte stores read back with 16-byte loads, which stalls store forwarding on every stage).
+[[gnu::always_inline]] inline StateVector StageDerivatives(const QuadrotorPlant& plant,
+                                                           const StateVector& y,
+                                                           const PlantInput& u) {
+  return Derivatives(plant.params(), plant.options(), y, u,
+                     [&y] { return CalcEulerTrig(Euler(y)); });
+}
+
+void Rk4Stages(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h,
+               const StateVector& k1) {
+  const double h2 = 0.5 * h;
+  const StateVector k2 = StageDerivatives(plant, x + h2 * k1, u);
+  const StateVector k3 = StageDerivatives(plant, x + h2 * k2, u);
+  const StateVector k4 = StageDerivatives(plant, x + h * k3, u);
+  x += (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4);
+}
+
+}  // namespace
+
 void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h) {
-  StepRk4(plant, x, u, h, plant.CalcDerivatives(x, u));
+  Rk4Stages(plant, x, u, h, StageDerivatives(plant, x, u));
 }
 
 void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h,
              const StateVector& xdot_start) {
-  const double h2 = 0.5 * h;
-  const StateVector& k1 = xdot_start;
-  const StateVector k2 = plant.CalcDerivatives(x + h2 * k1, u);
-  const StateVector k3 = plant.CalcDerivatives(x + h2 * k2, u);
-  const StateVector k4 = plant.CalcDerivatives(x + h * k3, u);
-  x += (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4);
+  Rk4Stages(plant, x, u, h, xdot_start);
 }
 
 void ApplyInstantRotors(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u) {
@@ -123,6 +163,11 @@ const char* DivergenceReasonName(DivergenceReason reason) {
 
 ChannelDisturbance CalcChannelDisturbance(const StateVector& x, const StateVector& xdot,
                                           const QuadrotorParams& nominal) {
+  return CalcChannelDisturbance(x, xdot, nominal, CalcEulerTrig(Euler(x)));
+}
+
+ChannelDisturbance CalcChannelDisturbance(const StateVector& x, const StateVector& xdot,
+                                          const QuadrotorParams& nominal, const EulerTrig& trig) {
   const Vec4 w = RotorSpeed(x).cwiseAbs2();
   const double kt = nominal.thrust_coeff;
   const double U1 = kt * w.sum();
@@ -130,7 +175,7 @@ ChannelDisturbance CalcChannelDisturbance(const StateVector& x, const StateVecto
                    nominal.arm_length_m * kt * (w[2] - w[0]),
                    nominal.drag_coeff * (-w[0] + w[1] - w[2] + w[3]));
   const Vec3 model_acc_W =
-      (U1 / nominal.mass_kg) * ThrustDirectionW(Euler(x)) - nominal.gravity_mps2 * Vec3::UnitZ();
+      (U1 / nominal.mass_kg) * ThrustDirectionW(trig) - nominal.gravity_mps2 * Vec3::UnitZ();
   const Vec3 w_B = BodyRate(x);
   const Vec3& J = nominal.inertia_kgm2;
   // -w x (J w), written out as in the truth model.

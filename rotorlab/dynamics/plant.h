@@ -15,6 +15,7 @@
 // CalcDerivatives is pure and branch-light; there is no virtual call inside the RK4 stages.
 
 #include "rotorlab/core/external_effects.h"
+#include "rotorlab/core/rotation.h"
 #include "rotorlab/core/state.h"
 #include "rotorlab/core/types.h"
 #include "rotorlab/dynamics/quadrotor_params.h"
@@ -39,9 +40,15 @@ class QuadrotorPlant {
   QuadrotorPlant(const QuadrotorParams& params, const PlantOptions& options);
 
   StateVector CalcDerivatives(const StateVector& x, const PlantInput& u) const;
+  // The same with the trigonometry of Euler(x) already computed (CalcEulerTrig): the simulator
+  // shares it with the specific force and the logged disturbance of the same state.
+  StateVector CalcDerivatives(const StateVector& x, const PlantInput& u,
+                              const EulerTrig& trig) const;
 
   // Accelerometer specific force f_B = R^T (v' + g e3), from the state and its derivative.
   Vec3 CalcSpecificForceB(const StateVector& x, const StateVector& xdot) const;
+  Vec3 CalcSpecificForceB(const StateVector& x, const StateVector& xdot,
+                          const EulerTrig& trig) const;
 
   // The state at rest at the origin with every rotor at hover speed.
   StateVector HoverState() const;
@@ -78,5 +85,8 @@ const char* DivergenceReasonName(DivergenceReason reason);
 // equals what an ideal observer on the nominal design model converges to (spec §13 closed forms).
 ChannelDisturbance CalcChannelDisturbance(const StateVector& x, const StateVector& xdot,
                                           const QuadrotorParams& nominal);
+// The same with the trigonometry of Euler(x) already computed.
+ChannelDisturbance CalcChannelDisturbance(const StateVector& x, const StateVector& xdot,
+                                          const QuadrotorParams& nominal, const EulerTrig& trig);
 
 }  // namespace rotorlab

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <span>
 #include <vector>
 
 #include "rotorlab/core/rotation.h"
@@ -9,6 +11,11 @@
 
 namespace rotorlab {
 namespace {
+
+// ComputeMaxTilt skips acos for a row whose cosine exceeds that of the current maximum by more than
+// this: acos falls at least as fast as its argument rises (|acos'| >= 1) and its result is within
+// an ulp (< 4.5e-16 below pi), so such a row's computed tilt is strictly below the maximum.
+constexpr double kTiltCosineSlack = 1e-14;
 
 constexpr std::array<LogColumn, 4> kInputColumns = {LogColumn::kU1, LogColumn::kU2, LogColumn::kU3,
                                                     LogColumn::kU4};
@@ -34,19 +41,31 @@ class RippleEvaluator {
   }
   bool valid() const { return valid_; }
 
+  // The moving average is (C[k+h] - C[k-h]) / (t[k+h] - t[k-h]) with C = CumulativeTrapezoid(t, f);
+  // the two C values come from two running sums of the same recurrence, so no array is needed and
+  // the bits are those of the array.
   Ripple Evaluate(std::span<const double> f) const {
-    const std::vector<double> c = CumulativeTrapezoid(t_, f);
     const std::size_t n = t_.size();
     const std::size_t m = n - 2 * h_;
-    std::vector<double> mean(m), sq(m);
+    double c_lead = 0.0;  // C[2h]
+    for (std::size_t i = 1; i <= 2 * h_; ++i) {
+      c_lead = c_lead + 0.5 * (f[i - 1] + f[i]) * (t_[i] - t_[i - 1]);
+    }
+    double c_trail = 0.0;  // C[0]
+    TrapezoidSum mean, sq;
     for (std::size_t j = 0; j < m; ++j) {
       const std::size_t k = j + h_;
-      mean[j] = (c[k + h_] - c[k - h_]) / (t_[k + h_] - t_[k - h_]);
-      const double r = f[k] - mean[j];
-      sq[j] = r * r;
+      if (j > 0) {
+        const std::size_t lead = k + h_, trail = k - h_;
+        c_lead = c_lead + 0.5 * (f[lead - 1] + f[lead]) * (t_[lead] - t_[lead - 1]);
+        c_trail = c_trail + 0.5 * (f[trail - 1] + f[trail]) * (t_[trail] - t_[trail - 1]);
+      }
+      const double mean_k = (c_lead - c_trail) / (t_[k + h_] - t_[k - h_]);
+      const double r = f[k] - mean_k;
+      mean.Add(t_[k], mean_k);
+      sq.Add(t_[k], r * r);
     }
-    const auto te = t_.subspan(h_, m);
-    return {*TimeAverage(te, mean), *TimeAverage(te, sq)};
+    return {*mean.TimeAverage(), *sq.TimeAverage()};
   }
 
  private:
@@ -122,23 +141,35 @@ std::optional<ControlEnergy> ComputeControlEnergy(const SimLog& log,
   const auto t = Slice(log.column(LogColumn::kT), *rows);
   if (!(t.back() > t.front())) return std::nullopt;
   const double kd = airframe.drag_coeff, kt = airframe.thrust_coeff;
-  std::vector<double> power(t.size()), ref_power(t.size());
+  const std::span<const double> omega[4] = {
+      log.column(kRotorColumns[0]), log.column(kRotorColumns[1]), log.column(kRotorColumns[2]),
+      log.column(kRotorColumns[3])};
+  const auto ax = log.column(LogColumn::kAxRef), ay = log.column(LogColumn::kAyRef),
+             az = log.column(LogColumn::kAzRef);
+  TrapezoidSum power, ref_power;
+  // pow() is most of the cost, and T_ref repeats from row to row (hover, or the constant |a_ref| of
+  // a helix or circle up to rounding): reuse the last value when its argument is the same.
+  double last_base = std::numeric_limits<double>::quiet_NaN(), last_pow = 0.0;
   for (std::size_t k = 0; k < t.size(); ++k) {
     const std::size_t row = rows->first + k;
     double p = 0.0;
-    for (LogColumn c : kRotorColumns) {
-      const double w = std::abs(log.at(row, c));
+    for (const auto& column : omega) {
+      const double w = std::abs(column[row]);
       p += w * w * w;
     }
-    power[k] = kd * p;
-    const Vec3 a(log.at(row, LogColumn::kAxRef), log.at(row, LogColumn::kAyRef),
-                 log.at(row, LogColumn::kAzRef) + airframe.gravity_mps2);
+    power.Add(t[k], kd * p);
+    const Vec3 a(ax[row], ay[row], az[row] + airframe.gravity_mps2);
     const double t_ref = airframe.mass_kg * a.norm();
-    ref_power[k] = 4.0 * kd * std::pow(t_ref / (4.0 * kt), 1.5);
+    const double base = t_ref / (4.0 * kt);
+    if (!(base == last_base)) {
+      last_base = base;
+      last_pow = std::pow(base, 1.5);
+    }
+    ref_power.Add(t[k], 4.0 * kd * last_pow);
   }
   ControlEnergy out;
-  out.energy_J = TrapezoidIntegral(t, power);
-  out.reference_energy_J = TrapezoidIntegral(t, ref_power);
+  out.energy_J = power.integral();
+  out.reference_energy_J = ref_power.integral();
   if (out.reference_energy_J > 0.0) {
     out.excess_pct = 100.0 * (out.energy_J - out.reference_energy_J) / out.reference_energy_J;
   }
@@ -150,14 +181,16 @@ std::optional<double> ComputeInputSquareIntegral(const SimLog& log, TimeWindow w
   if (!rows || rows->size() < 2) return std::nullopt;
   const auto t = Slice(log.column(LogColumn::kT), *rows);
   if (!(t.back() > t.front())) return std::nullopt;
-  std::vector<double> input_sq(t.size(), 0.0);
+  TrapezoidSum input_sq;
   for (std::size_t k = 0; k < t.size(); ++k) {
+    double sum = 0.0;
     for (LogColumn c : kInputColumns) {
       const double u = log.at(rows->first + k, c);
-      input_sq[k] += u * u;
+      sum += u * u;
     }
+    input_sq.Add(t[k], sum);
   }
-  return TrapezoidIntegral(t, input_sq);
+  return input_sq.integral();
 }
 
 std::optional<double> ComputeSaturationFraction(const SimLog& log, TimeWindow window) {
@@ -172,10 +205,18 @@ std::optional<double> ComputeSaturationFraction(const SimLog& log, TimeWindow wi
 std::optional<double> ComputeMaxTilt(const SimLog& log, TimeWindow window) {
   const auto rows = ResolveWindow(log, window);
   if (!rows) return std::nullopt;
+  const auto phi = log.column(LogColumn::kPhi), theta = log.column(LogColumn::kTheta);
+  // TiltAngle = acos(clip(cos phi cos theta)) per row, acos only where it can raise the maximum.
   double tilt = 0.0;
+  double cos_at_max = 1.0;
   for (std::size_t row = rows->first; row <= rows->last; ++row) {
-    tilt = std::max(
-        tilt, TiltAngle(Vec3(log.at(row, LogColumn::kPhi), log.at(row, LogColumn::kTheta), 0.0)));
+    const double c = std::clamp(std::cos(phi[row]) * std::cos(theta[row]), -1.0, 1.0);
+    if (!(c <= cos_at_max + kTiltCosineSlack)) continue;
+    const double v = std::acos(c);
+    if (v > tilt) {
+      tilt = v;
+      cos_at_max = c;
+    }
   }
   return tilt;
 }

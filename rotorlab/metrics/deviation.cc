@@ -13,12 +13,13 @@ std::optional<std::vector<DeviationInterval>> DetectDeviations(const SimLog& log
       std::lower_bound(t.begin(), t.end(), options.deviation_guard_s - kTimeTolerance) - t.begin());
   if (first >= t.size()) return std::nullopt;
 
+  const TrackingErrors errors(log);
   std::vector<DeviationInterval> out;
   bool deviated = false;
   bool running = false;    // inside a candidate run
   double run_start = 0.0;  // its first sample's time
   for (std::size_t k = first; k < t.size(); ++k) {
-    const double e = PositionErrorNorm(log, k);
+    const double e = errors.PositionNorm(k);
     const bool in_run =
         deviated ? e < options.return_threshold_m : e > options.deviation_threshold_m;
     if (!in_run) {

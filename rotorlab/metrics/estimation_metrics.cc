@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <vector>
 
 #include "rotorlab/metrics/signal_ops.h"
@@ -19,17 +20,86 @@ constexpr std::array<LogColumn, 3> kEstimatedVelocity = {LogColumn::kVxHat, LogC
 // RMS of estimate - truth over the rows where the estimate is finite.
 std::optional<double> RmsWhereFinite(const SimLog& log, LogColumn estimate, LogColumn truth,
                                      RowRange rows) {
+  const auto e_col = log.column(estimate), y_col = log.column(truth);
   double sum = 0.0;
   std::size_t count = 0;
   for (std::size_t row = rows.first; row <= rows.last; ++row) {
-    const double e = log.at(row, estimate);
+    const double e = e_col[row];
     if (!std::isfinite(e)) continue;
-    const double d = e - log.at(row, truth);
+    const double d = e - y_col[row];
     sum += d * d;
     ++count;
   }
   if (count == 0) return std::nullopt;
   return std::sqrt(sum / static_cast<double>(count));
+}
+
+}  // namespace
+
+namespace {
+
+// Consecutive rows first..last, both inclusive.
+struct RowSegment {
+  std::size_t first;
+  std::size_t last;
+};
+
+// One candidate lag: p(t_k - tau) = truth[k - back] + frac (truth[k - back - 1] - truth[k - back]).
+struct Lag {
+  double tau;
+  std::size_t back;
+  double frac;
+};
+
+// sum over the scored rows, in row order, of (estimate[k] - truth[k - min(k, back)])^2 for N
+// whole-sample lags at once. Each lag keeps its own sum in the definition's order (so its bits),
+// but the N independent sums share the loads and do not wait on each other.
+template <int N>
+void SumWholeLags(const double* estimate, const double* truth, std::span<const RowSegment> scored,
+                  const Lag* lags, double* sums) {
+  double s[N];
+  std::size_t back[N];
+  std::size_t max_back = 0;
+  for (int n = 0; n < N; ++n) {
+    s[n] = 0.0;
+    back[n] = lags[n].back;
+    max_back = std::max(max_back, back[n]);
+  }
+  for (const RowSegment& segment : scored) {
+    std::size_t k = segment.first;
+    for (; k <= segment.last && k < max_back; ++k) {
+      const double e = estimate[k];
+      for (int n = 0; n < N; ++n) {
+        const double d = e - truth[k - std::min(k, back[n])];
+        s[n] += d * d;
+      }
+    }
+    for (; k <= segment.last; ++k) {
+      const double e = estimate[k];
+      for (int n = 0; n < N; ++n) {
+        const double d = e - truth[k - back[n]];
+        s[n] += d * d;
+      }
+    }
+  }
+  for (int n = 0; n < N; ++n) sums[n] = s[n];
+}
+
+// The same sum for any lag, interpolating between rows when the lag is not a whole number of
+// samples.
+double SumLag(const double* estimate, const double* truth, std::span<const RowSegment> scored,
+              const Lag& lag) {
+  double sum = 0.0;
+  for (const RowSegment& segment : scored) {
+    for (std::size_t k = segment.first; k <= segment.last; ++k) {
+      const std::size_t i = std::min(k, lag.back);  // k >= shift holds for scored rows
+      double delayed = truth[k - i];
+      if (lag.frac > 0.0 && k - i >= 1) delayed += lag.frac * (truth[k - i - 1] - truth[k - i]);
+      const double d = estimate[k] - delayed;
+      sum += d * d;
+    }
+  }
+  return sum;
 }
 
 }  // namespace
@@ -48,18 +118,26 @@ std::optional<PositionDelay> EstimatePositionDelay(const SimLog& log, Axis axis,
   const auto truth = log.column(kTruePosition[static_cast<int>(axis)]);
   const auto estimate = log.column(kEstimatedPosition[static_cast<int>(axis)]);
 
-  std::vector<std::size_t> scored;
+  // The scored rows, as runs of consecutive rows (one run from the first fix on, usually).
+  std::vector<RowSegment> scored;
+  std::size_t scored_rows = 0;
   for (std::size_t k = rows->first; k <= rows->last; ++k) {
     if (std::isfinite(estimate[k]) && t[k] - options.pe_delay_max_s >= t.front() - kTimeTolerance) {
-      scored.push_back(k);
+      if (!scored.empty() && scored.back().last + 1 == k) {
+        scored.back().last = k;
+      } else {
+        scored.push_back({k, k});
+      }
+      ++scored_rows;
     }
   }
   if (scored.empty()) return std::nullopt;
 
-  const auto lags =
-      static_cast<std::size_t>(std::floor(options.pe_delay_max_s / options.pe_delay_step_s + 1e-9));
-  std::optional<PositionDelay> best;
-  for (std::size_t j = 0; j <= lags; ++j) {
+  const auto lag_count = static_cast<std::size_t>(
+                             std::floor(options.pe_delay_max_s / options.pe_delay_step_s + 1e-9)) +
+                         1;
+  std::vector<Lag> lags(lag_count);
+  for (std::size_t j = 0; j < lag_count; ++j) {
     const double tau = static_cast<double>(j) * options.pe_delay_step_s;
     // p(t_k - tau) = p at fractional row k - shift; an almost-integral shift is snapped so that a
     // lag of whole samples compares samples exactly.
@@ -72,17 +150,35 @@ std::optional<PositionDelay> EstimatePositionDelay(const SimLog& log, Axis axis,
     } else if (frac < 1e-6) {
       frac = 0.0;
     }
-    const auto back = static_cast<std::size_t>(whole);
-    double sum = 0.0;
-    for (std::size_t k : scored) {
-      const std::size_t i = std::min(k, back);  // k >= shift holds for scored rows
-      double delayed = truth[k - i];
-      if (frac > 0.0 && k - i >= 1) delayed += frac * (truth[k - i - 1] - truth[k - i]);
-      const double d = estimate[k] - delayed;
-      sum += d * d;
+    lags[j] = {tau, static_cast<std::size_t>(whole), frac};
+  }
+
+  // The squared-error sum of every lag: blocks of whole-sample lags together, the rest one by one.
+  constexpr int kBlock = 8;
+  std::vector<double> sums(lag_count);
+  const auto whole_lags = [&](std::size_t j, std::size_t n) {
+    for (std::size_t i = j; i < j + n; ++i) {
+      if (lags[i].frac != 0.0) return false;
     }
-    const double rms = std::sqrt(sum / static_cast<double>(scored.size()));
-    if (!best || rms < best->rms_m) best = PositionDelay{tau, rms};
+    return true;
+  };
+  for (std::size_t j = 0; j < lag_count;) {
+    if (j + kBlock <= lag_count && whole_lags(j, kBlock)) {
+      SumWholeLags<kBlock>(estimate.data(), truth.data(), scored, &lags[j], &sums[j]);
+      j += kBlock;
+    } else if (lags[j].frac == 0.0) {
+      SumWholeLags<1>(estimate.data(), truth.data(), scored, &lags[j], &sums[j]);
+      ++j;
+    } else {
+      sums[j] = SumLag(estimate.data(), truth.data(), scored, lags[j]);
+      ++j;
+    }
+  }
+
+  std::optional<PositionDelay> best;
+  for (std::size_t j = 0; j < lag_count; ++j) {
+    const double rms = std::sqrt(sums[j] / static_cast<double>(scored_rows));
+    if (!best || rms < best->rms_m) best = PositionDelay{lags[j].tau, rms};
   }
   return best;
 }
@@ -158,9 +254,9 @@ std::optional<double> ComputeObserverRms(const SimLog& log, DisturbanceChannel c
   const auto t = Slice(log.column(LogColumn::kT), *rows);
   const auto d = Slice(log.column(DisturbanceColumn(channel)), *rows);
   const auto dhat = Slice(log.column(DisturbanceEstimateColumn(channel)), *rows);
-  std::vector<double> sq(t.size());
-  for (std::size_t k = 0; k < sq.size(); ++k) sq[k] = (dhat[k] - d[k]) * (dhat[k] - d[k]);
-  const auto mean = TimeAverage(t, sq);
+  TrapezoidSum sq;
+  for (std::size_t k = 0; k < t.size(); ++k) sq.Add(t[k], (dhat[k] - d[k]) * (dhat[k] - d[k]));
+  const auto mean = sq.TimeAverage();
   if (!mean) return std::nullopt;
   return std::sqrt(*mean);
 }

@@ -150,8 +150,9 @@ void AddTracking(const SimLog& log, const RunMetricContext& context, MetricSink&
       {ErrorSignal::kPsi, "ise_psi", "iae_psi", "", "rmse_psi_rad", "max_error_psi_rad"},
       {ErrorSignal::kPositionNorm, "ise_pos", "iae_pos", "itae_pos", "rmse_pos_m", "max_error_m"},
   }};
+  const auto stats = ComputeAllErrorStats(log);
   for (const ErrorStatNames& n : kSignals) {
-    const auto s = ComputeErrorStats(log, n.signal);
+    const auto& s = stats[static_cast<std::size_t>(n.signal)];
     sink.Set(n.ise, Map(s, [](const ErrorStats& v) { return v.ise; }));
     sink.Set(n.iae, Map(s, [](const ErrorStats& v) { return v.iae; }));
     if (!n.itae.empty()) sink.Set(n.itae, Map(s, [](const ErrorStats& v) { return v.itae; }));

@@ -76,15 +76,8 @@ std::vector<double> CentredMovingAverage(std::span<const double> t, std::span<co
 
 std::optional<double> SettleTime(std::span<const double> t, std::span<const double> s,
                                  double threshold) {
-  if (t.empty()) return std::nullopt;
-  std::size_t k = s.size();
-  while (k > 0 && s[k - 1] <= threshold) --k;
-  if (k == 0) return t.front();            // never above the threshold
-  if (k == s.size()) return std::nullopt;  // above it at the end
-  const std::size_t above = k - 1;         // last sample above; s[k] <= threshold
-  const double drop = s[above] - s[k];
-  const double frac = drop > 0.0 ? (s[above] - threshold) / drop : 1.0;
-  return t[above] + frac * (t[k] - t[above]);
+  return SettleTimeOf(
+      t.first(std::min(t.size(), s.size())), [s](std::size_t k) { return s[k]; }, threshold);
 }
 
 LogColumn ActualColumn(ErrorChannel channel) {
@@ -123,26 +116,27 @@ LogColumn DisturbanceEstimateColumn(DisturbanceChannel channel) {
   return static_cast<LogColumn>(static_cast<int>(LogColumn::kDhatX) + static_cast<int>(channel));
 }
 
+TrackingErrors::TrackingErrors(const SimLog& log) {
+  constexpr ErrorChannel kChannels[] = {ErrorChannel::kX, ErrorChannel::kY, ErrorChannel::kZ,
+                                        ErrorChannel::kPsi};
+  for (const ErrorChannel c : kChannels) {
+    actual_[static_cast<int>(c)] = log.column(ActualColumn(c)).data();
+    reference_[static_cast<int>(c)] = log.column(ReferenceColumn(c)).data();
+  }
+}
+
 double ChannelError(const SimLog& log, std::size_t row, ErrorChannel channel) {
-  const double e = log.at(row, ReferenceColumn(channel)) - log.at(row, ActualColumn(channel));
-  return channel == ErrorChannel::kPsi ? WrapAngle(e) : e;
+  return TrackingErrors(log).Channel(row, channel);
 }
 
 double PositionErrorNorm(const SimLog& log, std::size_t row) {
-  const double ex = ChannelError(log, row, ErrorChannel::kX);
-  const double ey = ChannelError(log, row, ErrorChannel::kY);
-  const double ez = ChannelError(log, row, ErrorChannel::kZ);
-  return std::sqrt(ex * ex + ey * ey + ez * ez);
+  return TrackingErrors(log).PositionNorm(row);
 }
 
 std::vector<double> ErrorSeries(const SimLog& log, ErrorSignal signal, RowRange rows) {
+  const TrackingErrors errors(log);
   std::vector<double> out(rows.size());
-  for (std::size_t k = 0; k < out.size(); ++k) {
-    const std::size_t row = rows.first + k;
-    out[k] = signal == ErrorSignal::kPositionNorm
-                 ? PositionErrorNorm(log, row)
-                 : ChannelError(log, row, static_cast<ErrorChannel>(static_cast<int>(signal)));
-  }
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = errors.Signal(rows.first + k, signal);
   return out;
 }
 

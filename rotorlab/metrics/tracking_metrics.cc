@@ -43,25 +43,76 @@ double Sign(double v) {
 
 }  // namespace
 
+namespace {
+
+// One signal's M1 sums, fed row by row: TrapezoidIntegral of e^2, |e| and (t - t_a)|e| and the
+// running max, as ComputeErrorStats defines them.
+class ErrorStatsSum {
+ public:
+  explicit ErrorStatsSum(double t_first) : t_first_(t_first) {}
+  void Add(double t, double e) {
+    const double abs = std::abs(e);
+    ise_.Add(t, e * e);
+    iae_.Add(t, abs);
+    itae_.Add(t, (t - t_first_) * abs);
+    max_abs_ = std::max(max_abs_, abs);
+  }
+  ErrorStats Finish(double duration) const {
+    ErrorStats s;
+    s.max_abs = max_abs_;
+    s.ise = ise_.integral();
+    s.iae = iae_.integral();
+    s.itae = itae_.integral();
+    s.rmse = std::sqrt(s.ise / duration);
+    return s;
+  }
+
+ private:
+  double t_first_;
+  TrapezoidSum ise_, iae_, itae_;
+  double max_abs_ = 0.0;
+};
+
+}  // namespace
+
 std::optional<ErrorStats> ComputeErrorStats(const SimLog& log, ErrorSignal signal,
                                             TimeWindow window) {
   const auto rows = SpanningRows(log, window);
   if (!rows) return std::nullopt;
-  const auto t = Slice(log.column(LogColumn::kT), *rows);
-  const std::vector<double> e = ErrorSeries(log, signal, *rows);
-  std::vector<double> sq(e.size()), abs(e.size()), tabs(e.size());
-  ErrorStats s;
-  for (std::size_t k = 0; k < e.size(); ++k) {
-    sq[k] = e[k] * e[k];
-    abs[k] = std::abs(e[k]);
-    tabs[k] = (t[k] - t.front()) * abs[k];
-    s.max_abs = std::max(s.max_abs, abs[k]);
+  const auto t = log.column(LogColumn::kT);
+  const TrackingErrors errors(log);
+  ErrorStatsSum sum(t[rows->first]);
+  for (std::size_t k = rows->first; k <= rows->last; ++k) sum.Add(t[k], errors.Signal(k, signal));
+  return sum.Finish(t[rows->last] - t[rows->first]);
+}
+
+std::array<std::optional<ErrorStats>, kErrorSignalCount> ComputeAllErrorStats(const SimLog& log,
+                                                                              TimeWindow window) {
+  std::array<std::optional<ErrorStats>, kErrorSignalCount> out;
+  const auto rows = SpanningRows(log, window);
+  if (!rows) return out;
+  const auto t = log.column(LogColumn::kT);
+  const TrackingErrors errors(log);
+  const double t_first = t[rows->first];
+  ErrorStatsSum x(t_first), y(t_first), z(t_first), psi(t_first), norm(t_first);
+  for (std::size_t k = rows->first; k <= rows->last; ++k) {
+    // PositionNorm's expression on the channel errors already at hand.
+    const double ex = errors.Channel(k, ErrorChannel::kX);
+    const double ey = errors.Channel(k, ErrorChannel::kY);
+    const double ez = errors.Channel(k, ErrorChannel::kZ);
+    x.Add(t[k], ex);
+    y.Add(t[k], ey);
+    z.Add(t[k], ez);
+    psi.Add(t[k], errors.Channel(k, ErrorChannel::kPsi));
+    norm.Add(t[k], std::sqrt(ex * ex + ey * ey + ez * ez));
   }
-  s.ise = TrapezoidIntegral(t, sq);
-  s.iae = TrapezoidIntegral(t, abs);
-  s.itae = TrapezoidIntegral(t, tabs);
-  s.rmse = std::sqrt(s.ise / (t.back() - t.front()));
-  return s;
+  const double duration = t[rows->last] - t_first;
+  out[static_cast<int>(ErrorSignal::kX)] = x.Finish(duration);
+  out[static_cast<int>(ErrorSignal::kY)] = y.Finish(duration);
+  out[static_cast<int>(ErrorSignal::kZ)] = z.Finish(duration);
+  out[static_cast<int>(ErrorSignal::kPsi)] = psi.Finish(duration);
+  out[static_cast<int>(ErrorSignal::kPositionNorm)] = norm.Finish(duration);
+  return out;
 }
 
 std::optional<SteadyStateError> ComputeSteadyStateError(const SimLog& log,
@@ -71,24 +122,28 @@ std::optional<SteadyStateError> ComputeSteadyStateError(const SimLog& log,
   const double t_end = log.column(LogColumn::kT).back();
   const auto rows = SpanningRows(log, {t_end - options.steady_state_window_s, t_end});
   if (!rows) return std::nullopt;
-  const auto t = Slice(log.column(LogColumn::kT), *rows);
-  const std::vector<double> norm = ErrorSeries(log, ErrorSignal::kPositionNorm, *rows);
-  std::vector<double> sq(norm.size());
-  for (std::size_t k = 0; k < norm.size(); ++k) sq[k] = norm[k] * norm[k];
+  const auto t = log.column(LogColumn::kT);
+  const TrackingErrors errors(log);
+  TrapezoidSum sq, bias_x, bias_y, bias_z, bias_psi;
+  for (std::size_t k = rows->first; k <= rows->last; ++k) {
+    const double norm = errors.PositionNorm(k);
+    sq.Add(t[k], norm * norm);
+    bias_x.Add(t[k], errors.Channel(k, ErrorChannel::kX));
+    bias_y.Add(t[k], errors.Channel(k, ErrorChannel::kY));
+    bias_z.Add(t[k], errors.Channel(k, ErrorChannel::kZ));
+    bias_psi.Add(t[k], errors.Channel(k, ErrorChannel::kPsi));
+  }
 
   SteadyStateError out;
-  out.window = {t.front(), t.back()};
-  out.rms_m = std::sqrt(*TimeAverage(t, sq));
+  out.window = {t[rows->first], t[rows->last]};
+  out.rms_m = std::sqrt(*sq.TimeAverage());
   if (reference_length_m && *reference_length_m > 0.0) {
     out.pct = 100.0 * out.rms_m / *reference_length_m;
   }
-  const auto bias = [&](ErrorSignal signal) {
-    return *TimeAverage(t, ErrorSeries(log, signal, *rows));
-  };
-  out.bias_x_m = bias(ErrorSignal::kX);
-  out.bias_y_m = bias(ErrorSignal::kY);
-  out.bias_z_m = bias(ErrorSignal::kZ);
-  out.bias_psi_rad = bias(ErrorSignal::kPsi);
+  out.bias_x_m = *bias_x.TimeAverage();
+  out.bias_y_m = *bias_y.TimeAverage();
+  out.bias_z_m = *bias_z.TimeAverage();
+  out.bias_psi_rad = *bias_psi.TimeAverage();
   return out;
 }
 
@@ -101,10 +156,8 @@ std::optional<double> ComputeStepSettlingTime(const SimLog& log, ErrorChannel ch
   const StepGeometry g = StepOf(log, channel, *rows);
   const double band =
       std::max(options.settle_band_fraction * std::abs(g.delta), options.settle_floor_m);
-  std::vector<double> dist(y.size());
-  for (std::size_t k = 0; k < y.size(); ++k)
-    dist[k] = std::abs(FromTarget(y[k], g.target, channel));
-  const auto settled = SettleTime(t, dist, band);
+  const auto settled = SettleTimeOf(
+      t, [&](std::size_t k) { return std::abs(FromTarget(y[k], g.target, channel)); }, band);
   if (!settled) return std::nullopt;
   return *settled - t.front();
 }
@@ -116,10 +169,23 @@ std::optional<double> ComputeTrackingSettlingTime(const SimLog& log, const Metri
   const auto t = Slice(log.column(LogColumn::kT), *rows);
   const std::vector<double> norm = ErrorSeries(log, ErrorSignal::kPositionNorm, *rows);
   const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
-  const std::vector<double> smooth =
-      CentredMovingAverage(t, norm, HalfWindowSamples(options.settle_smoothing_s, dt));
+  const std::size_t half_width = HalfWindowSamples(options.settle_smoothing_s, dt);
   const double band = std::max(options.settle_band_fraction * norm.front(), options.settle_floor_m);
-  const auto settled = SettleTime(t, smooth, band);
+  // CentredMovingAverage(t, norm, half_width), evaluated only where SettleTime reads it.
+  const std::size_t n = t.size();
+  if (n < 3 || half_width == 0) {
+    const auto settled = SettleTime(t, norm, band);
+    if (!settled) return std::nullopt;
+    return *settled - t.front();
+  }
+  const std::vector<double> c = CumulativeTrapezoid(t, norm);
+  const auto smooth = [&](std::size_t k) {
+    if (k == 0 || k + 1 >= n) return norm[k];
+    const std::size_t h = std::min({half_width, k, n - 1 - k});
+    const double span = t[k + h] - t[k - h];
+    return span > 0.0 ? (c[k + h] - c[k - h]) / span : norm[k];
+  };
+  const auto settled = SettleTimeOf(t, smooth, band);
   if (!settled) return std::nullopt;
   return *settled - t.front();
 }
@@ -140,14 +206,14 @@ std::optional<double> ComputeTrackingOvershoot(const SimLog& log, ErrorChannel c
                                                const MetricOptions& options, TimeWindow window) {
   const auto rows = SpanningRows(log, window);
   if (!rows) return std::nullopt;
-  const std::vector<double> e =
-      ErrorSeries(log, static_cast<ErrorSignal>(static_cast<int>(channel)), *rows);
-  const double e0 = e.front();
+  const TrackingErrors errors(log);
+  const double e0 = errors.Channel(rows->first, channel);
   if (!(std::abs(e0) >= options.overshoot_min_initial_error_m)) return std::nullopt;
   const double sign = Sign(e0);
   double peak = 0.0;
   bool crossed = false;
-  for (double v : e) {
+  for (std::size_t k = rows->first; k <= rows->last; ++k) {
+    const double v = errors.Channel(k, channel);
     crossed = crossed || sign * v <= 0.0;
     if (crossed) peak = std::max(peak, -sign * v);
   }

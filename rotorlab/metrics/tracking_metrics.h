@@ -5,6 +5,7 @@
 // function returns nullopt ("undefined") when its window holds fewer than two rows or spans no
 // time, and never NaN for a finite log. Definitions, units and tests: docs/metrics.md.
 
+#include <array>
 #include <optional>
 
 #include "rotorlab/core/sim_log.h"
@@ -27,6 +28,11 @@ struct ErrorStats {
 };
 std::optional<ErrorStats> ComputeErrorStats(const SimLog& log, ErrorSignal signal,
                                             TimeWindow window = {});
+// ComputeErrorStats of every ErrorSignal (indexed by it) in one pass over the rows, the channel
+// errors computed once for all five; the same bits as five separate calls.
+inline constexpr int kErrorSignalCount = 5;
+std::array<std::optional<ErrorStats>, kErrorSignalCount> ComputeAllErrorStats(
+    const SimLog& log, TimeWindow window = {});
 
 // M4 over the last steady_state_window_s of the log ([T - T_ss, T], clipped to the log when the log
 // is shorter, so that the window then includes the transient):

@@ -89,6 +89,8 @@ Simulation::Simulation(const ScenarioParams& scenario, Controller& controller)
 
 void Simulation::Reset() {
   n_ = 0;
+  inner_phase_ = outer_phase_ = log_phase_ = 0;
+  staged_rows_ = 0;
   status_ = SimStatus{};
   inner_ticks_ = saturated_ticks_ = compute_calls_ = timed_calls_ = 0;
   for (auto& d : disturbances_) d->Reset(scenario_.seed);
@@ -206,72 +208,84 @@ void Simulation::UpdateMotorModel() {
   applied_hat_ = mixer_.Forward(rotor_speed_hat_);
 }
 
-void Simulation::LogRow(SimLog& log, double t, const StateVector& xdot) {
-  if (!log.BeginRow()) return;
-  const ChannelDisturbance d = CalcChannelDisturbance(x_, xdot, controller_model_);
+void Simulation::LogRow(SimLog& log, double t, const StateVector& xdot, const EulerTrig& trig) {
+  if (log.rows() + staged_rows_ >= log.capacity()) return;
+  LogRowValues& row = staged_[staged_rows_];
+  const ChannelDisturbance d = CalcChannelDisturbance(x_, xdot, controller_model_, trig);
   const Vec3 p = Position(x_), v = Velocity(x_), w = BodyRate(x_);
   const Vec4 omega = RotorSpeed(x_);
   const Command& u = mix_.achieved;
   const double l = controller_model_.arm_length_m;
-  log.Set(LogColumn::kT, t);
-  log.Set(LogColumn::kX, p.x());
-  log.Set(LogColumn::kY, p.y());
-  log.Set(LogColumn::kZ, p.z());
-  log.Set(LogColumn::kVx, v.x());
-  log.Set(LogColumn::kVy, v.y());
-  log.Set(LogColumn::kVz, v.z());
-  log.Set(LogColumn::kPhi, x_[state_index::kEuler]);
-  log.Set(LogColumn::kTheta, x_[state_index::kEuler + 1]);
-  log.Set(LogColumn::kPsi, WrapAngle(x_[state_index::kEuler + 2]));
-  log.Set(LogColumn::kP, w.x());
-  log.Set(LogColumn::kQ, w.y());
-  log.Set(LogColumn::kR, w.z());
-  log.Set(LogColumn::kXRef, ref_.p_W.x());
-  log.Set(LogColumn::kYRef, ref_.p_W.y());
-  log.Set(LogColumn::kZRef, ref_.p_W.z());
-  log.Set(LogColumn::kVxRef, ref_.v_W.x());
-  log.Set(LogColumn::kVyRef, ref_.v_W.y());
-  log.Set(LogColumn::kVzRef, ref_.v_W.z());
-  log.Set(LogColumn::kAxRef, ref_.a_W.x());
-  log.Set(LogColumn::kAyRef, ref_.a_W.y());
-  log.Set(LogColumn::kAzRef, ref_.a_W.z());
-  log.Set(LogColumn::kPsiRef, ref_.yaw);
-  log.Set(LogColumn::kU1, u.thrust_N);
-  log.Set(LogColumn::kU2, u.tau_B.x() / l);
-  log.Set(LogColumn::kU3, u.tau_B.y() / l);
-  log.Set(LogColumn::kU4, u.tau_B.z());
-  log.Set(LogColumn::kOmega1, omega[0]);
-  log.Set(LogColumn::kOmega2, omega[1]);
-  log.Set(LogColumn::kOmega3, omega[2]);
-  log.Set(LogColumn::kOmega4, omega[3]);
-  log.Set(LogColumn::kDx, d.translational.x());
-  log.Set(LogColumn::kDy, d.translational.y());
-  log.Set(LogColumn::kDz, d.translational.z());
-  log.Set(LogColumn::kDPhi, d.rotational.x());
-  log.Set(LogColumn::kDTheta, d.rotational.y());
-  log.Set(LogColumn::kDPsi, d.rotational.z());
+  row.Set(LogColumn::kT, t);
+  row.Set(LogColumn::kX, p.x());
+  row.Set(LogColumn::kY, p.y());
+  row.Set(LogColumn::kZ, p.z());
+  row.Set(LogColumn::kVx, v.x());
+  row.Set(LogColumn::kVy, v.y());
+  row.Set(LogColumn::kVz, v.z());
+  row.Set(LogColumn::kPhi, x_[state_index::kEuler]);
+  row.Set(LogColumn::kTheta, x_[state_index::kEuler + 1]);
+  row.Set(LogColumn::kPsi, WrapAngle(x_[state_index::kEuler + 2]));
+  row.Set(LogColumn::kP, w.x());
+  row.Set(LogColumn::kQ, w.y());
+  row.Set(LogColumn::kR, w.z());
+  row.Set(LogColumn::kXRef, ref_.p_W.x());
+  row.Set(LogColumn::kYRef, ref_.p_W.y());
+  row.Set(LogColumn::kZRef, ref_.p_W.z());
+  row.Set(LogColumn::kVxRef, ref_.v_W.x());
+  row.Set(LogColumn::kVyRef, ref_.v_W.y());
+  row.Set(LogColumn::kVzRef, ref_.v_W.z());
+  row.Set(LogColumn::kAxRef, ref_.a_W.x());
+  row.Set(LogColumn::kAyRef, ref_.a_W.y());
+  row.Set(LogColumn::kAzRef, ref_.a_W.z());
+  row.Set(LogColumn::kPsiRef, ref_.yaw);
+  row.Set(LogColumn::kU1, u.thrust_N);
+  row.Set(LogColumn::kU2, u.tau_B.x() / l);
+  row.Set(LogColumn::kU3, u.tau_B.y() / l);
+  row.Set(LogColumn::kU4, u.tau_B.z());
+  row.Set(LogColumn::kOmega1, omega[0]);
+  row.Set(LogColumn::kOmega2, omega[1]);
+  row.Set(LogColumn::kOmega3, omega[2]);
+  row.Set(LogColumn::kOmega4, omega[3]);
+  row.Set(LogColumn::kDx, d.translational.x());
+  row.Set(LogColumn::kDy, d.translational.y());
+  row.Set(LogColumn::kDz, d.translational.z());
+  row.Set(LogColumn::kDPhi, d.rotational.x());
+  row.Set(LogColumn::kDTheta, d.rotational.y());
+  row.Set(LogColumn::kDPsi, d.rotational.z());
   const ChannelDisturbance& dhat = observers_.estimate();
-  log.Set(LogColumn::kDhatX, dhat.translational.x());
-  log.Set(LogColumn::kDhatY, dhat.translational.y());
-  log.Set(LogColumn::kDhatZ, dhat.translational.z());
-  log.Set(LogColumn::kDhatPhi, dhat.rotational.x());
-  log.Set(LogColumn::kDhatTheta, dhat.rotational.y());
-  log.Set(LogColumn::kDhatPsi, dhat.rotational.z());
+  row.Set(LogColumn::kDhatX, dhat.translational.x());
+  row.Set(LogColumn::kDhatY, dhat.translational.y());
+  row.Set(LogColumn::kDhatZ, dhat.translational.z());
+  row.Set(LogColumn::kDhatPhi, dhat.rotational.x());
+  row.Set(LogColumn::kDhatTheta, dhat.rotational.y());
+  row.Set(LogColumn::kDhatPsi, dhat.rotational.z());
   const bool pe = estimator_.initialized();
   const Vec3 p_hat = pe ? estimator_.p_W() : Vec3::Constant(kNaN);
   const Vec3 v_hat = pe ? estimator_.v_W() : Vec3::Constant(kNaN);
-  log.Set(LogColumn::kXHat, p_hat.x());
-  log.Set(LogColumn::kYHat, p_hat.y());
-  log.Set(LogColumn::kZHat, p_hat.z());
-  log.Set(LogColumn::kVxHat, v_hat.x());
-  log.Set(LogColumn::kVyHat, v_hat.y());
-  log.Set(LogColumn::kVzHat, v_hat.z());
+  row.Set(LogColumn::kXHat, p_hat.x());
+  row.Set(LogColumn::kYHat, p_hat.y());
+  row.Set(LogColumn::kZHat, p_hat.z());
+  row.Set(LogColumn::kVxHat, v_hat.x());
+  row.Set(LogColumn::kVyHat, v_hat.y());
+  row.Set(LogColumn::kVzHat, v_hat.z());
   const auto& fix = sensors_.gps_fix();
   const Vec3 gps = fix ? fix->p_W : Vec3::Constant(kNaN);
-  log.Set(LogColumn::kGpsX, gps.x());
-  log.Set(LogColumn::kGpsY, gps.y());
-  log.Set(LogColumn::kGpsZ, gps.z());
-  log.Set(LogColumn::kSaturated, mix_.saturated ? 1.0 : 0.0);
+  row.Set(LogColumn::kGpsX, gps.x());
+  row.Set(LogColumn::kGpsY, gps.y());
+  row.Set(LogColumn::kGpsZ, gps.z());
+  row.Set(LogColumn::kSaturated, mix_.saturated ? 1.0 : 0.0);
+  if (++staged_rows_ == staged_.size()) AppendStagedRows(log);
+}
+
+void Simulation::AppendStagedRows(SimLog& log) {
+  log.AppendRows(std::span<const LogRowValues>(staged_.data(), staged_rows_));
+  staged_rows_ = 0;
+}
+
+void Simulation::FlushLog(SimLog& log) {
+  AppendStagedRows(log);
+  log.FenceStreamedRows();
 }
 
 bool Simulation::Step(SimLog& log) {
@@ -280,7 +294,11 @@ bool Simulation::Step(SimLog& log) {
 
   if (n_ >= total_steps_) {
     // Final sample at t = T with the inputs of the last step.
-    if (n_ % log_every_ == 0) LogRow(log, t, plant_.CalcDerivatives(x_, input_));
+    if (log_phase_ == 0) {
+      const EulerTrig trig = CalcEulerTrig(Euler(x_));
+      LogRow(log, t, plant_.CalcDerivatives(x_, input_, trig), trig);
+    }
+    FlushLog(log);
     status_.exit = SimExit::kCompleted;
     status_.end_time_s = t;
     status_.steps = n_;
@@ -292,8 +310,8 @@ bool Simulation::Step(SimLog& log) {
   for (auto& d : disturbances_) d->Apply(t, h_, x_, input_.effects);
 
   // 2. Sensors, from the state at t_n.
-  const bool inner_tick = n_ % inner_every_ == 0;
-  const bool outer_tick = n_ % outer_every_ == 0;
+  const bool inner_tick = inner_phase_ == 0;
+  const bool outer_tick = outer_phase_ == 0;
   const bool truth = resolved_.state_source == StateSource::kTruth;
   if (inner_tick) {
     sensors_.SampleInner(t, x_);
@@ -349,21 +367,25 @@ bool Simulation::Step(SimLog& log) {
   }
   ApplyInstantRotors(plant_, x_, input_);
   // The derivative at t_n with this step's inputs: the log's d_* and the accelerometer average use
-  // it, and it is RK4's first stage.
-  xdot_start_ = plant_.CalcDerivatives(x_, input_);
+  // it, and it is RK4's first stage. The three share one evaluation of the attitude's sin and cos.
+  const EulerTrig trig = CalcEulerTrig(Euler(x_));
+  // (A local, built in place: copying the returned vector into a member reloaded it at once, over
+  // its still-pending stores.)
+  const StateVector xdot_start = plant_.CalcDerivatives(x_, input_, trig);
 
   // 5. Log.
-  if (n_ % log_every_ == 0) LogRow(log, t, xdot_start_);
+  if (log_phase_ == 0) LogRow(log, t, xdot_start, trig);
 
   // 6. Integrate to t_n+1.
   StateVector next = x_;
-  StepRk4(plant_, next, input_, h_, xdot_start_);
+  StepRk4(plant_, next, input_, h_, xdot_start);
   if (scenario_.sensors.accel_averaging) {
-    specific_force_sum_B_ += plant_.CalcSpecificForceB(x_, xdot_start_);
+    specific_force_sum_B_ += plant_.CalcSpecificForceB(x_, xdot_start, trig);
     ++specific_force_count_;
   }
   const DivergenceReason reason = CheckDivergence(next);
   if (reason != DivergenceReason::kNone) {
+    FlushLog(log);
     status_.exit = SimExit::kDiverged;
     status_.reason = reason;
     status_.end_time_s = t;
@@ -372,6 +394,9 @@ bool Simulation::Step(SimLog& log) {
   }
   x_ = next;
   ++n_;
+  if (++inner_phase_ == inner_every_) inner_phase_ = 0;
+  if (++outer_phase_ == outer_every_) outer_phase_ = 0;
+  if (++log_phase_ == log_every_) log_phase_ = 0;
   return true;
 }
 

@@ -20,6 +20,7 @@
 // reason and time and never logs a non-finite state. Everything is allocated in the constructor:
 // Step() allocates nothing and does no I/O.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -81,8 +82,12 @@ class Simulation {
   void Reset();
 
   // One physics tick. Returns false once the run has ended (horizon reached or diverged); the final
-  // sample at t = T is logged when the horizon is reached.
+  // sample at t = T is logged when the horizon is reached. Rows reach `log` in blocks of
+  // SimLog::kBlockRows (sim_log.h says why): all of them are there once Step() has returned false;
+  // mid-run, FlushLog(log) writes the ones still held (and fences the streamed ones, for a reader
+  // on another thread). Reset() drops rows still held.
   bool Step(SimLog& log);
+  void FlushLog(SimLog& log);
 
   const SimStatus& status() const { return status_; }
   const StateVector& state() const { return x_; }
@@ -102,7 +107,9 @@ class Simulation {
   const Command& applied_input_estimate() const { return applied_hat_; }
 
  private:
-  void LogRow(SimLog& log, double t, const StateVector& xdot);
+  // `trig` is CalcEulerTrig of the current state's angles.
+  void LogRow(SimLog& log, double t, const StateVector& xdot, const EulerTrig& trig);
+  void AppendStagedRows(SimLog& log);
   void RunOuterEstimation(double t, const Vec3& f_B_true, const std::optional<double>& lidar_z);
   // The specific force the accelerometer sees at an outer tick: the mean over the period just
   // ended (accel_averaging) or the value at t_n.
@@ -145,14 +152,19 @@ class Simulation {
   Vec3 specific_force_sum_B_ = Vec3::Zero();  // Σ f_B over the physics steps since the last
   int specific_force_count_ = 0;              // accelerometer sample (accel_averaging)
   Vec3 euler_at_last_accel_ = Vec3::Zero();   // AHRS reading at the previous outer tick
-  StateVector xdot_start_;                    // derivative at t_n: RK4's first stage
   std::int64_t n_ = 0;
+  // n_ modulo inner_every_, outer_every_ and log_every_, counted rather than divided (three 64-bit
+  // divisions per step were a measurable part of it).
+  int inner_phase_ = 0, outer_phase_ = 0, log_phase_ = 0;
   SimStatus status_;
   std::int64_t inner_ticks_ = 0;
   std::int64_t saturated_ticks_ = 0;
   std::int64_t compute_calls_ = 0;
   std::int64_t timed_calls_ = 0;
   std::vector<double> controller_ns_;
+  // Logged rows not yet appended to the log.
+  std::array<LogRowValues, SimLog::kBlockRows> staged_;
+  std::size_t staged_rows_ = 0;
 };
 
 // The controller's context for a scenario: its airframe model (the nominal airframe under any D5

@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "rotorlab/control/laws/sliding_law.h"
 #include "rotorlab/control/sliding_mode_controller.h"
 #include "rotorlab/dynamics/quadrotor_params.h"
 
@@ -276,6 +277,31 @@ TEST(SlidingAdaptation, SlopeConvergesAtTheRateLimit) {
   }
   EXPECT_NEAR(c.gains(SlidingChannel::kX).lambda, 0.8 * 1.25, 1e-12);
   EXPECT_NEAR(c.gains(SlidingChannel::kRoll).lambda, 10.0 * 1.25, 1e-11);
+}
+
+// The controller keeps its precomputed reaching scales in step with the adapted gains: every
+// channel's Ψ is the reaching term of its current gains, computed from scratch.
+TEST(SlidingAdaptation, ReachingTermFollowsTheAdaptedGains) {
+  for (ReachingLaw law : {ReachingLaw::kSignedDistance, ReachingLaw::kFuzzy2D}) {
+    SlidingModeParams p = Adaptive();
+    p.reaching = law;
+    p.alpha = 0.7;
+    const auto c = MakeSlidingModeController(p, Context());
+    Driver d(*c);
+    d.offset_ = Vec3(0.01, -0.02, 0.015);
+    d.dhat_ = Uniform(0.4);
+    d.bound_ = Uniform(0.2);
+    const laws::ReachingOptions options{p.reaching, p.t_norm, p.alpha};
+    for (int call = 0; call < 60; ++call) {
+      d.Step();
+      for (SlidingChannel ch : kAllChannels) {
+        const laws::ChannelResult& r = c->channel(ch);
+        ASSERT_EQ(r.psi, laws::ReachingTerm(options, r.e, r.e_dot, c->gains(ch)))
+            << ChannelLabel(ch) << " call " << call;
+      }
+    }
+    EXPECT_NE(c->gains(SlidingChannel::kRoll).lambda, c->base_gains(SlidingChannel::kRoll).lambda);
+  }
 }
 
 TEST(SlidingAdaptation, SlopeSaturatesAtTheReferenceDisturbance) {

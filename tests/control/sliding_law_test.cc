@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "rotorlab/control/laws/attitude_errors.h"
 #include "rotorlab/control/laws/phase_plane.h"
+#include "rotorlab/core/rotation.h"
 
 namespace rotorlab::laws {
 namespace {
@@ -180,6 +183,44 @@ TEST(SlidingLaw, FuzzyTermsAreSatLikeInTheSmallRegion) {
   }
 }
 
+// The fuzzy reaching terms with their gain-only factors precomputed (ReachingScales, issue 8) give
+// the bits of the definition: phase-plane distances, the §7.2 scaling and fuzzy::SignedDistance.
+TEST(SlidingLaw, PrecomputedScalesGiveTheBitsOfTheDefinition) {
+  for (const SlidingChannelGains& g :
+       {Gains(10.0, 10.0, 3.0, 0.3, 0.2), Gains(0.8, 1.0, 0.5, 0.3, 0.2),
+        Gains(3.7, 2.0, 1.5, 0.11, 0.0), Gains(1.3, 1.5, 0.5, 0.7, 1.9)}) {
+    for (const double alpha : {1.0, 0.35, 2.5}) {
+      for (ReachingLaw law : kAllLaws) {
+        const ReachingOptions opt{law, fuzzy::TNorm::kProduct, alpha};
+        const ReachingScales scales = CalcReachingScales(opt, g);
+        for (int i = -12; i <= 12; ++i) {
+          for (int j = -12; j <= 12; ++j) {
+            const double e = 0.013 * i * std::abs(i), e_dot = -0.047 * j * std::abs(j) + 0.003;
+            const VectorialDistances d = CalcVectorialDistances(e, e_dot, g.lambda);
+            const double g_sn = 0.6 * std::sqrt(1.0 + g.lambda * g.lambda) / g.phi_s;
+            const double g_o = (g.beta_r / g.lambda) * g_sn;
+            const NormalizedDistances xi{std::clamp(g_sn * d.l_sn, -0.6, 0.6),
+                                         std::clamp(g_o * d.l_o, -0.6, 0.6)};
+            const NormalizedDistances fast = NormalizeDistances(e, e_dot, g, scales);
+            ASSERT_EQ(fast.xi_sn, xi.xi_sn);
+            ASSERT_EQ(fast.xi_o, xi.xi_o);
+            double psi = ReachingTerm(ReachingOptions{law}, e, e_dot, g);
+            if (law == ReachingLaw::kFuzzy2D) psi = Fuzzy2dReaching(xi, opt.t_norm);
+            if (law == ReachingLaw::kSignedDistance) psi = SignedDistanceReaching(xi, alpha);
+            ASSERT_EQ(ReachingTerm(opt, e, e_dot, g, scales), psi);
+            const ChannelModel model{2.5, -0.3};
+            const ChannelResult a =
+                ComputeSlidingChannel(opt, g, scales, model, e, e_dot, 0.4, 0.1);
+            const ChannelResult b = ComputeSlidingChannel(opt, g, model, e, e_dot, 0.4, 0.1);
+            ASSERT_EQ(a.u, b.u);
+            ASSERT_EQ(a.psi, psi);
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST(SlidingLaw, LinearisedSdfGainsMatchSpecTable) {
   // §7.5: inside the boundary layer u = r̈ + K_d ė + K_p e with
   // K_d = λ + ρ + k/φ_s − kβλ/φ_s, K_p = λρ + λk/φ_s + kβ/φ_s (roll: 28, 200.2; x: 3.13, 2.55).
@@ -200,6 +241,37 @@ TEST(SlidingLaw, LinearisedSdfGainsMatchSpecTable) {
     const double kd = (ComputeSlidingChannel(opt, row.g, unit, 0, h, 0, 0).u - u0) / h;
     EXPECT_NEAR(kd, row.kd, 1e-3);
     EXPECT_NEAR(kp, row.kp, 1e-3);
+  }
+}
+
+// The attitude errors from a shared AttitudeTrig (the controllers compute it once per tick for
+// W(eta) and the thrust compensation) give the bits of eta' = EulerRateMatrix(eta) w.
+TEST(AttitudeErrors, SharedTrigonometryGivesTheEulerRateMatrixBits) {
+  const FilteredCommand roll{0.1, -0.2, 0.3}, pitch{-0.05, 0.4, -1.0};
+  Reference ref;
+  ref.yaw = 3.1;
+  ref.yaw_rate = 0.2;
+  const Vec3 coupling(-0.3, 0.3, 0.01);
+  for (double phi : {-0.9, -0.1, 0.0, 0.35}) {
+    for (double theta : {-1.2, 0.0, 0.6}) {
+      for (double psi : {-3.1, 0.5, 3.13}) {
+        const Vec3 euler(phi, theta, psi), w_B(0.4, -1.1, 0.25);
+        const AttitudeTrig trig = CalcAttitudeTrig(euler);
+        const Vec3 eta_dot = EulerRateMatrix(euler) * w_B;
+        const AttitudeChannelErrors a =
+            CalcAttitudeChannelErrors(euler, trig, w_B, roll, pitch, ref, coupling);
+        const AttitudeChannelErrors b =
+            CalcAttitudeChannelErrors(euler, w_B, roll, pitch, ref, coupling);
+        EXPECT_EQ(a.e_dot, Vec3(Vec3(roll.x_dot, pitch.x_dot, ref.yaw_rate) - eta_dot));
+        EXPECT_EQ(a.f, Vec3(coupling.x() * eta_dot.y() * eta_dot.z(),
+                            coupling.y() * eta_dot.x() * eta_dot.z(),
+                            coupling.z() * eta_dot.x() * eta_dot.y()));
+        EXPECT_EQ(a.e, b.e);
+        EXPECT_EQ(a.e_dot, b.e_dot);
+        EXPECT_EQ(trig.cf, std::cos(phi));
+        EXPECT_EQ(trig.ct, std::cos(theta));
+      }
+    }
   }
 }
 

@@ -94,6 +94,8 @@ TEST(TanhMapping, VerticalFloorAndTiltCompensation) {
   EXPECT_DOUBLE_EQ(MapTanh(Vec3(0, 0, -50.0), 0.0, kG, limits).vertical_accel, 0.3 * kG);
   // U1 cos φ cos θ = m w while the tilt is above the c_min floor; the floor caps it at 2 m w.
   const double w = 11.0;
+  EXPECT_EQ(TiltCompensatedThrust(kMass, w, 0.3, -0.2, 0.5),
+            TiltCompensatedThrustFromCos(kMass, w, std::cos(0.3), std::cos(-0.2), 0.5));
   EXPECT_NEAR(TiltCompensatedThrust(kMass, w, 0.3, -0.2, 0.5) * std::cos(0.3) * std::cos(-0.2),
               kMass * w, 1e-12);
   EXPECT_DOUBLE_EQ(TiltCompensatedThrust(kMass, w, 1.2, 0.9, 0.5), 2.0 * kMass * w);

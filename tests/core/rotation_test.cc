@@ -1,7 +1,13 @@
 #include "rotorlab/core/rotation.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
 
 namespace rotorlab {
 namespace {
@@ -10,10 +16,10 @@ TEST(Rotation, MatchesAxisAngleComposition) {
   for (double phi : {-1.2, -0.3, 0.0, 0.4, 1.1}) {
     for (double theta : {-1.0, 0.0, 0.7}) {
       for (double psi : {-3.0, 0.0, 2.0}) {
-        const Mat3 expected = (Eigen::AngleAxisd(psi, Vec3::UnitZ()) *
-                               Eigen::AngleAxisd(theta, Vec3::UnitY()) *
-                               Eigen::AngleAxisd(phi, Vec3::UnitX()))
-                                  .toRotationMatrix();
+        const Mat3 expected =
+            (Eigen::AngleAxisd(psi, Vec3::UnitZ()) * Eigen::AngleAxisd(theta, Vec3::UnitY()) *
+             Eigen::AngleAxisd(phi, Vec3::UnitX()))
+                .toRotationMatrix();
         const Vec3 eta(phi, theta, psi);
         EXPECT_LT((RotationZYX(eta) - expected).norm(), 1e-14);
         EXPECT_LT((ThrustDirectionW(eta) - expected.col(2)).norm(), 1e-14);
@@ -45,6 +51,65 @@ TEST(Rotation, WrapAngle) {
   EXPECT_NEAR(WrapAngle(-kPi), kPi, 1e-15);
   EXPECT_NEAR(WrapAngle(kPi), kPi, 1e-15);
   EXPECT_NEAR(WrapAngle(-3 * kPi / 2), kPi / 2, 1e-15);
+}
+
+// The definition WrapAngle had before its fast path (issue 8): the same bits everywhere.
+double WrapAngleByRemainder(double a) {
+  a = std::remainder(a, 2.0 * kPi);
+  if (a <= -kPi) a += 2.0 * kPi;
+  return a;
+}
+
+TEST(Rotation, WrapAngleFastPathIsTheRemainderDefinition) {
+  std::vector<double> angles = {0.0,
+                                -0.0,
+                                kPi,
+                                -kPi,
+                                2.0 * kPi,
+                                -2.0 * kPi,
+                                3.0 * kPi,
+                                1e300,
+                                -1e-300,
+                                std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::quiet_NaN()};
+  for (double edge : {kPi, -kPi, 2.0 * kPi, -2.0 * kPi}) {
+    angles.push_back(std::nextafter(edge, 0.0));
+    angles.push_back(std::nextafter(edge, 10.0 * edge));
+  }
+  for (int k = -2000; k <= 2000; ++k) angles.push_back(0.00731 * k * k * (k < 0 ? -1 : 1));
+  for (double a : angles) {
+    const double got = WrapAngle(a), want = WrapAngleByRemainder(a);
+    if (std::isnan(want)) {
+      EXPECT_TRUE(std::isnan(got)) << a;
+    } else {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(want)) << a;
+    }
+  }
+}
+
+// RotationZYX and ThrustDirectionW from a shared EulerTrig (the simulator's step) give the bits of
+// the closed form written out from the angles.
+TEST(Rotation, SharedTrigonometryGivesTheClosedFormBits) {
+  for (double phi : {-1.2, -0.3, 0.0, 0.4, 1.1}) {
+    for (double theta : {-1.0, -0.0, 0.7}) {
+      for (double psi : {-3.0, 0.0, 2.0, 7.5}) {
+        const double cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(theta),
+                     st = std::sin(theta), cp = std::cos(psi), sp = std::sin(psi);
+        Mat3 closed;
+        // clang-format off
+        closed << cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf,
+                  sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf,
+                  -st,     ct * sf,                ct * cf;
+        // clang-format on
+        const Vec3 eta(phi, theta, psi);
+        const EulerTrig trig = CalcEulerTrig(eta);
+        EXPECT_EQ(RotationZYX(trig), closed);
+        EXPECT_EQ(RotationZYX(eta), closed);
+        EXPECT_EQ(ThrustDirectionW(trig), Vec3(closed.col(2)));
+        EXPECT_EQ(ThrustDirectionW(eta), Vec3(closed.col(2)));
+      }
+    }
+  }
 }
 
 TEST(Rotation, Tilt) {

@@ -522,6 +522,44 @@ TEST(Plant, ChannelDisturbanceIsExternalEffectsOverNominalModel) {
   EXPECT_LT((d.rotational - u.effects.torque_B.cwiseQuotient(p.inertia_kgm2)).norm(), 1e-12);
 }
 
+// The simulator evaluates the attitude's sin and cos once per step and hands them to the
+// derivative, the specific force and the logged disturbance (issue 8): the same bits as each
+// computing its own.
+TEST(Plant, SharedTrigonometryGivesTheSameBits) {
+  const QuadrotorParams p = PaperAirframe();
+  QuadrotorParams nominal = p;
+  nominal.mass_kg *= 1.1;
+  for (const PlantOptions& options : AllOptions()) {
+    const QuadrotorPlant plant(p, options);
+    for (int k = 0; k < 20; ++k) {
+      StateVector x = plant.HoverState();
+      Position(x) = Vec3(0.1 * k, -0.2, 1.0);
+      Velocity(x) = Vec3(0.3, 0.05 * k, -0.1);
+      Euler(x) = Vec3(0.07 * k - 0.6, 0.4 - 0.05 * k, 0.9 * k - 5.0);
+      BodyRate(x) = Vec3(0.5, -0.3 + 0.02 * k, 0.8);
+      RotorSpeed(x) = SpeedsFor(p, (0.8 + 0.02 * k) * p.hover_thrust_N(), Vec3(0.02, 0.01, -0.003));
+      PlantInput u = HoldRotors(x);
+      u.rotor_speed_cmd *= 1.05;
+      u.effects.force_W = Vec3(0.3, -0.1, 0.2);
+      const EulerTrig trig = CalcEulerTrig(Euler(x));
+      const StateVector xdot = plant.CalcDerivatives(x, u);
+      EXPECT_EQ(plant.CalcDerivatives(x, u, trig), xdot);
+      EXPECT_EQ(plant.CalcSpecificForceB(x, xdot, trig), plant.CalcSpecificForceB(x, xdot));
+      EXPECT_EQ(plant.CalcSpecificForceB(x, xdot),
+                Vec3(RotationZYX(Euler(x)).transpose() *
+                     (Vec3(Velocity(xdot)) + p.gravity_mps2 * Vec3::UnitZ())));
+      const ChannelDisturbance a = CalcChannelDisturbance(x, xdot, nominal, trig);
+      const ChannelDisturbance b = CalcChannelDisturbance(x, xdot, nominal);
+      EXPECT_EQ(a.translational, b.translational);
+      EXPECT_EQ(a.rotational, b.rotational);
+      StateVector y1 = x, y2 = x;
+      StepRk4(plant, y1, u, 1e-3);
+      StepRk4(plant, y2, u, 1e-3, xdot);
+      EXPECT_EQ(y1, y2);
+    }
+  }
+}
+
 TEST(Plant, DivergenceReasons) {
   const QuadrotorPlant plant(PaperAirframe(), {});
   const StateVector hover = plant.HoverState();

@@ -9,4 +9,5 @@ rotorlab_add_test(test_metrics
     deviation_test.cc
     run_metrics_test.cc
     metrics_doc_test.cc
+    streaming_equivalence_test.cc
   DEPS metrics LABELS unit)

@@ -94,6 +94,24 @@ TEST(Simulator, SameSeedBitIdenticalDifferentSeedDifferent) {
   EXPECT_FALSE(BitwiseEqual(a, c));
 }
 
+// A reused log keeps its storage without refilling it (issue 8: refilling 42 MB cost more than
+// scoring a run), which relies on the simulator setting every column of every row it logs: a
+// second run into the same log gives the bits of a run into a fresh one.
+TEST(Simulator, ReusedLogIsOverwrittenInEveryColumn) {
+  ScenarioParams s = ShortHelix(2.0);
+  s.disturbances.push_back(PaperRandomParams{});
+  s.estimation.state_source = StateSource::kEstimator;  // NaN estimates before the first fix
+  const SimLog fresh = RunScenario(s);
+  SimLog reused(LogCapacity(s));
+  while (reused.BeginRow()) {
+    for (std::size_t c = 0; c < kLogColumnCount; ++c) reused.Set(static_cast<LogColumn>(c), -7.5);
+  }
+  auto controller = MakeScenarioController(s);
+  Simulate(s, *controller, reused);
+  ASSERT_EQ(reused.capacity(), LogCapacity(s));
+  EXPECT_TRUE(BitwiseEqual(reused, fresh));
+}
+
 TEST(Simulator, DisturbanceColumnsAreTheTrueChannelDisturbance) {
   // A constant 1.1 N force in x from t = 1 s on the nominal mass gives d_x = 1.1/m exactly.
   ScenarioParams s = ShortHelix(3.0);

@@ -1,14 +1,40 @@
 #include "rotorlab/control/laws/attitude_errors.h"
 
+#include <cmath>
+
 #include "rotorlab/core/rotation.h"
 
 namespace rotorlab::laws {
 
+AttitudeTrig CalcAttitudeTrig(const Vec3& euler) {
+  AttitudeTrig t;
+  t.cf = std::cos(euler.x());
+  t.sf = std::sin(euler.x());
+  t.ct = std::cos(euler.y());
+  t.tt = std::tan(euler.y());
+  return t;
+}
+
 AttitudeChannelErrors CalcAttitudeChannelErrors(const Vec3& euler, const Vec3& w_B,
                                                 const FilteredCommand& roll,
-                                                const FilteredCommand& pitch,
-                                                const Reference& ref, const Vec3& coupling) {
-  const Vec3 eta_dot = EulerRateMatrix(euler) * w_B;
+                                                const FilteredCommand& pitch, const Reference& ref,
+                                                const Vec3& coupling) {
+  return CalcAttitudeChannelErrors(euler, CalcAttitudeTrig(euler), w_B, roll, pitch, ref, coupling);
+}
+
+AttitudeChannelErrors CalcAttitudeChannelErrors(const Vec3& euler, const AttitudeTrig& trig,
+                                                const Vec3& w_B, const FilteredCommand& roll,
+                                                const FilteredCommand& pitch, const Reference& ref,
+                                                const Vec3& coupling) {
+  // EulerRateMatrix (core/rotation.h) from the shared trigonometry.
+  const double cf = trig.cf, sf = trig.sf, ct = trig.ct, tt = trig.tt;
+  Mat3 W;
+  // clang-format off
+  W << 1.0, sf * tt, cf * tt,
+       0.0, cf, -sf,
+       0.0, sf / ct, cf / ct;
+  // clang-format on
+  const Vec3 eta_dot = W * w_B;
   AttitudeChannelErrors out;
   out.f = Vec3(coupling.x() * eta_dot.y() * eta_dot.z(), coupling.y() * eta_dot.x() * eta_dot.z(),
                coupling.z() * eta_dot.x() * eta_dot.y());

@@ -17,10 +17,25 @@ struct AttitudeChannelErrors {
   Vec3 f = Vec3::Zero();       // known coupling f_c [rad/s^2]
 };
 
-// coupling = (a1, a2, a3) = ((J_theta - J_psi)/J_phi, (J_psi - J_phi)/J_theta, (J_phi - J_theta)/J_psi).
+// cos and sin of the measured roll, cos and tan of the measured pitch: what W(eta) needs, shared
+// with the tilt-compensated thrust of the same tick (trigonometry is most of an inner tick's cost).
+// (Field order as in core/rotation.h's EulerTrig, for the same reason.)
+struct AttitudeTrig {
+  double cf, ct;  // cos of phi, theta
+  double sf, tt;  // sin of phi, tan of theta
+};
+AttitudeTrig CalcAttitudeTrig(const Vec3& euler);
+
+// coupling = (a1, a2, a3) = ((J_theta - J_psi)/J_phi, (J_psi - J_phi)/J_theta, (J_phi -
+// J_theta)/J_psi).
 AttitudeChannelErrors CalcAttitudeChannelErrors(const Vec3& euler, const Vec3& w_B,
                                                 const FilteredCommand& roll,
-                                                const FilteredCommand& pitch,
-                                                const Reference& ref, const Vec3& coupling);
+                                                const FilteredCommand& pitch, const Reference& ref,
+                                                const Vec3& coupling);
+// The same with trig = CalcAttitudeTrig(euler).
+AttitudeChannelErrors CalcAttitudeChannelErrors(const Vec3& euler, const AttitudeTrig& trig,
+                                                const Vec3& w_B, const FilteredCommand& roll,
+                                                const FilteredCommand& pitch, const Reference& ref,
+                                                const Vec3& coupling);
 
 }  // namespace rotorlab::laws

@@ -50,9 +50,25 @@ struct ReachingOptions {
   double alpha = 1.0;
 };
 
+// The factors of the fuzzy reaching terms that depend on the gains and options only (three square
+// roots and three divisions per channel): a controller computes them when its gains change rather
+// than on every tick. Every function below gives the same bits with them as without.
+struct ReachingScales {
+  double inv_norm = 1.0;    // 1/√(1+λ²)  (phase_plane.h)
+  double g_sn = 0.0;        // 0.6√(1+λ²)/φ_s
+  double g_o = 0.0;         // (β_r/λ) g_sn
+  double alpha_norm = 1.0;  // √(1+α²) of the signed distance
+};
+ReachingScales CalcReachingScales(const ReachingOptions& options, const SlidingChannelGains& gains);
+NormalizedDistances NormalizeDistances(double e, double e_dot, const SlidingChannelGains& gains,
+                                       const ReachingScales& scales);
+
 // Ψ for the phase-plane point (e, ė).
 double ReachingTerm(const ReachingOptions& options, double e, double e_dot,
                     const SlidingChannelGains& gains);
+// `scales` = CalcReachingScales(options, gains).
+double ReachingTerm(const ReachingOptions& options, double e, double e_dot,
+                    const SlidingChannelGains& gains, const ReachingScales& scales);
 
 // u = (1/b)[r̈ − f + λė + ρs + kΨ − d̂].
 inline double SlidingModeLaw(double b, double f, double r_ddot, double e_dot, double s, double psi,
@@ -79,5 +95,10 @@ struct ChannelResult {
 ChannelResult ComputeSlidingChannel(const ReachingOptions& options,
                                     const SlidingChannelGains& gains, const ChannelModel& model,
                                     double e, double e_dot, double r_ddot, double d_hat);
+// `scales` = CalcReachingScales(options, gains).
+ChannelResult ComputeSlidingChannel(const ReachingOptions& options,
+                                    const SlidingChannelGains& gains, const ReachingScales& scales,
+                                    const ChannelModel& model, double e, double e_dot,
+                                    double r_ddot, double d_hat);
 
 }  // namespace rotorlab::laws

@@ -30,7 +30,13 @@ AttitudeSetpoint MapTanh(const Vec3& u, double yaw, double gravity,
 
 double TiltCompensatedThrust(double mass, double vertical_accel, double phi_hat, double theta_hat,
                              double min_cos_tilt) {
-  return mass * vertical_accel / std::max(std::cos(phi_hat) * std::cos(theta_hat), min_cos_tilt);
+  return TiltCompensatedThrustFromCos(mass, vertical_accel, std::cos(phi_hat), std::cos(theta_hat),
+                                      min_cos_tilt);
+}
+
+double TiltCompensatedThrustFromCos(double mass, double vertical_accel, double cos_phi_hat,
+                                    double cos_theta_hat, double min_cos_tilt) {
+  return mass * vertical_accel / std::max(cos_phi_hat * cos_theta_hat, min_cos_tilt);
 }
 
 ThrustAndAttitude MapTanhWithThrust(const Vec3& u, double yaw, double phi_hat, double theta_hat,

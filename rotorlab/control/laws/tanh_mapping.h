@@ -38,6 +38,9 @@ AttitudeSetpoint MapTanh(const Vec3& u, double yaw, double gravity,
 // U1 = m w / max(cos φ̂ cos θ̂, c_min) [N] (inner rate).
 double TiltCompensatedThrust(double mass, double vertical_accel, double phi_hat, double theta_hat,
                              double min_cos_tilt);
+// The same from cos φ̂ and cos θ̂ (a caller that has them already).
+double TiltCompensatedThrustFromCos(double mass, double vertical_accel, double cos_phi_hat,
+                                    double cos_theta_hat, double min_cos_tilt);
 
 struct ThrustAndAttitude {
   double thrust_N = 0.0;  // U1
