@@ -20,7 +20,6 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <spawn.h>
-#include <sys/utsname.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -42,13 +41,13 @@
 #include <vector>
 
 #include "commands.h"
+#include "experiment_session.h"
 #include "rotorlab/config/builtin.h"
 #include "rotorlab/config/experiment_reader.h"
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/experiment/tuning.h"
 #include "rotorlab/io/file_writer.h"
 #include "rotorlab/optim/minimizer_registry.h"
-#include "rotorlab_version.h"
 
 extern char** environ;
 
@@ -88,25 +87,6 @@ extern "C" void HandleTuneStopSignal(int /*signal*/) {
   g_stop.store(true);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-}
-
-std::string UtcNow() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
-nlohmann::json MachineJson() {
-  char host[256] = {};
-  gethostname(host, sizeof host - 1);
-  utsname u{};
-  uname(&u);
-  return {{"hostname", host},
-          {"cores", std::thread::hardware_concurrency()},
-          {"os", fmt::format("{} {} {}", u.sysname, u.release, u.machine)}};
 }
 
 std::string JoinStrings(const std::vector<std::string>& items) {
@@ -486,30 +466,26 @@ nlohmann::json ManifestJson(const Problem& p, const TuneOptions& opt, const std:
                       {"upper", p.params[i].upper},
                       {"start", p.start[i]}});
   }
-  return {{"command", "tune"},
-          {"experiment", p.definition.plan.name},
-          {"source", opt.experiment},
-          {"config_hash", p.definition.plan.config_hash},
-          {"controller", opt.controller},
-          {"scenarios", p.scenarios},
-          {"method", opt.method},
-          {"budget", opt.budget},
-          {"optimizer_seed", opt.optimizer_seed},
-          {"objective", p.objective.text()},
-          {"failure_penalty", kFailurePenalty},
-          {"params", params},
-          {"tuning_seeds", p.tuning_seeds},
-          {"holdout_seeds", p.holdout_seeds},
-          {"overrides", opt.overrides},
-          {"rotorlab_version", ROTORLAB_VERSION},
-          {"git", ROTORLAB_GIT_DESCRIBE},
-          {"compiler", ROTORLAB_COMPILER},
-          {"build_type", ROTORLAB_BUILD_TYPE},
-          {"cxx_flags", ROTORLAB_CXX_FLAGS},
-          {"jobs", jobs},
-          {"started_utc", started},
-          {"status", status},
-          {"machine", MachineJson()}};
+  nlohmann::json manifest = {{"command", "tune"},
+                             {"experiment", p.definition.plan.name},
+                             {"source", opt.experiment},
+                             {"config_hash", p.definition.plan.config_hash},
+                             {"controller", opt.controller},
+                             {"scenarios", p.scenarios},
+                             {"method", opt.method},
+                             {"budget", opt.budget},
+                             {"optimizer_seed", opt.optimizer_seed},
+                             {"objective", p.objective.text()},
+                             {"failure_penalty", kFailurePenalty},
+                             {"params", params},
+                             {"tuning_seeds", p.tuning_seeds},
+                             {"holdout_seeds", p.holdout_seeds},
+                             {"overrides", opt.overrides},
+                             {"jobs", jobs},
+                             {"started_utc", started},
+                             {"status", status}};
+  manifest.update(BuildAndMachineJson());  // version, git, compiler, flags, machine
+  return manifest;
 }
 
 constexpr const char* kOutputFiles[] = {

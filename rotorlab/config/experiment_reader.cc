@@ -26,6 +26,7 @@
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/config/yaml_text.h"
 #include "rotorlab/control/controller_registry.h"
+#include "rotorlab/core/fnv1a.h"
 
 namespace rotorlab {
 namespace {
@@ -110,26 +111,6 @@ std::string ControllerList() {
   for (const auto& entry : ControllerRegistry()) names.push_back(entry.name);
   return JoinNames(names);
 }
-
-// FNV-1a, 64 bit: stable across platforms and runs (std::hash is neither).
-class Fnv1a64 {
- public:
-  // Length-prefixed, so ("ab", "c") and ("a", "bc") differ.
-  void Add(std::string_view text) {
-    AddBytes(fmt::format("{}:", text.size()));
-    AddBytes(text);
-  }
-  std::string Hex() const { return fmt::format("{:016x}", state_); }
-
- private:
-  void AddBytes(std::string_view bytes) {
-    for (const char c : bytes) {
-      state_ ^= static_cast<unsigned char>(c);
-      state_ *= 0x100000001b3ULL;
-    }
-  }
-  std::uint64_t state_ = 0xcbf29ce484222325ULL;
-};
 
 // ---- what the file defines ----
 

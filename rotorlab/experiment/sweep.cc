@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "rotorlab/core/fnv1a.h"
+
 namespace rotorlab {
 namespace {
 
@@ -52,26 +54,6 @@ bool IsUnder(std::string_view key, std::string_view prefix) {
   const char next = key[prefix.size()];
   return next == '.' || next == '[';
 }
-
-// FNV-1a, 64 bit, length-prefixed: the experiment reader's config hash function, so a sweep's hash
-// is as stable across platforms and runs.
-class Fnv1a64 {
- public:
-  void Add(std::string_view text) {
-    AddBytes(fmt::format("{}:", text.size()));
-    AddBytes(text);
-  }
-  std::string Hex() const { return fmt::format("{:016x}", state_); }
-
- private:
-  void AddBytes(std::string_view bytes) {
-    for (const char c : bytes) {
-      state_ ^= static_cast<unsigned char>(c);
-      state_ *= 0x100000001b3ULL;
-    }
-  }
-  std::uint64_t state_ = 0xcbf29ce484222325ULL;
-};
 
 bool SameStudies(const std::vector<ExperimentStudy>& a, const std::vector<ExperimentStudy>& b) {
   return std::equal(a.begin(), a.end(), b.begin(), b.end(),
