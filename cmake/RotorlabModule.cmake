@@ -35,11 +35,19 @@ function(rotorlab_add_module name)
   rotorlab_target_defaults(rotorlab_${name})
 endfunction()
 
-# rotorlab_add_test(NAME SOURCES ... DEPS ... LABELS unit|property|golden|integration [TIMEOUT s])
+# rotorlab_add_test(NAME SOURCES ... DEPS ... LABELS unit|property|golden|integration [EDGE]
+#                   [TIMEOUT s])
+# EDGE marks the unit tests of the file writers and the report (rotorlab/io, rotorlab/report):
+# they format text with the standard library and fmt and hold no raw buffers or per-step code, so
+# the sanitizer build (`make test-asan`, CI's second stage) leaves them out, a third of its build
+# time; they run in every `make test`.
 # TIMEOUT: CTest's limit for each of its tests (default CTest's own), for tests that start other
 # programs that could hang (mpirun).
 function(rotorlab_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "EDGE" "TIMEOUT" "SOURCES;DEPS;LIBS;LABELS" ${ARGN})
+  if(ARG_EDGE AND ROTORLAB_SANITIZE)
+    return()
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   foreach(dep IN LISTS ARG_DEPS)
     target_link_libraries(${name} PRIVATE rotorlab::${dep})
@@ -47,8 +55,10 @@ function(rotorlab_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   rotorlab_target_defaults(${name})
   # Test code itself needs no -O3 (the libraries under test keep it): -O1 compiles the gtest-heavy
-  # test files about a quarter faster, which matters for CI's time budget.
-  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
+  # test files about a quarter faster, which matters for CI's time budget. Under the sanitizers
+  # (where the libraries are at -O1) test files are compiled at -O0, another third faster.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>
+                                         $<$<BOOL:${ROTORLAB_SANITIZE}>:-O0>)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   # The sanitizer stage of CI builds only the unit tests (`make test-asan`).
   if("unit" IN_LIST ARG_LABELS)

@@ -17,6 +17,7 @@
 #include <system_error>
 #include <vector>
 
+#include "cli_support.h"
 #include "commands.h"
 #include "experiment_session.h"
 #include "rotorlab/experiment/summary.h"
@@ -34,10 +35,6 @@ struct MergeOptions {
   std::string out_dir;
   bool overwrite = false;
   bool quiet = false;
-};
-
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
 };
 
 Shard ShardOf(const nlohmann::json& manifest, const std::string& dir) {

@@ -27,7 +27,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
-#include <csignal>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
@@ -40,6 +39,7 @@
 #include <thread>
 #include <vector>
 
+#include "cli_support.h"
 #include "commands.h"
 #include "experiment_session.h"
 #include "rotorlab/config/builtin.h"
@@ -75,19 +75,6 @@ struct TuneOptions {
   bool overwrite = false;
   bool quiet = false;
 };
-
-// Bad input found before anything is written: one line, exit 2.
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void HandleTuneStopSignal(int /*signal*/) {
-  g_stop.store(true);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-}
 
 std::string JoinStrings(const std::vector<std::string>& items) {
   return fmt::format("{}", fmt::join(items, ", "));
@@ -530,7 +517,7 @@ int TuneCommand(const TuneOptions& opt) {
   setup.scenarios = p.scenarios;
   setup.resolve = MakeResolver(p);
   setup.jobs = jobs;
-  setup.stop = &g_stop;
+  setup.stop = &StopOnSignal::Flag();
 
   MinimizeOptions search;
   search.budget = opt.budget;
@@ -550,13 +537,8 @@ int TuneCommand(const TuneOptions& opt) {
     }
   };
 
-  g_stop.store(false);
-  auto* old_int = std::signal(SIGINT, HandleTuneStopSignal);
-  auto* old_term = std::signal(SIGTERM, HandleTuneStopSignal);
-  auto restore = [&] {
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
-  };
+  StopOnSignal stop_on_signal;
+  const auto restore = [&] { stop_on_signal.Restore(); };
   const auto minimizer = MakeMinimizer(opt.method);
   TuningResult result;
   HoldoutComparison holdout;

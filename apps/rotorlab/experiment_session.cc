@@ -6,13 +6,13 @@
 
 #include <algorithm>
 #include <atomic>
-#include <csignal>
 #include <ctime>
 #include <map>
 #include <set>
 #include <stdexcept>
 #include <thread>
 
+#include "cli_support.h"
 #include "commands.h"
 #include "progress.h"
 #include "rotorlab/config/scenario_reader.h"
@@ -28,15 +28,6 @@ namespace rotorlab::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void HandleStopSignal(int /*signal*/) {
-  g_stop.store(true);
-  // A second signal ends the process the usual way.
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-}
 
 nlohmann::json MachineJson() {
   char host[256] = {};
@@ -58,11 +49,6 @@ std::string SafeName(const std::string& label) {
   }
   return out;
 }
-
-// Bad input found before anything runs: one line, exit 2.
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 // Everything one execution needs, in one place for its steps.
 class Session {
@@ -290,22 +276,21 @@ int Session::Execute() {
       writer_ ? ExperimentProgress::DefaultMode(opt_.quiet) : ExperimentProgress::Mode::kQuiet,
       slice_runs_, per_scenario_, already);
 
-  g_stop.store(false);
-  auto* old_int = std::signal(SIGINT, HandleStopSignal);
-  auto* old_term = std::signal(SIGTERM, HandleStopSignal);
+  StopOnSignal stop_on_signal;
+  std::atomic<bool>* const stop = &StopOnSignal::Flag();
   std::string error;
   std::vector<RunRecord> fresh;
   const auto on_run_done = [this](const RunRecord& record, const SimLog* log) {
     OnRunDone(record, log);
   };
   if (mpi_ != nullptr) {
-    MpiWorld::Outcome outcome = mpi_->Run(plan_, jobs_, &g_stop, skip, on_run_done);
+    MpiWorld::Outcome outcome = mpi_->Run(plan_, jobs_, stop, skip, on_run_done);
     fresh = std::move(outcome.records);
     error = std::move(outcome.error);
   } else {
     RunnerOptions runner;
     runner.jobs = jobs_;
-    runner.stop = &g_stop;
+    runner.stop = stop;
     try {
       fresh = RunPlan(plan_, runner, skip, [&](const RunRecord& record, const SimLog& log) {
         on_run_done(record, &log);
@@ -314,8 +299,7 @@ int Session::Execute() {
       error = e.what();
     }
   }
-  std::signal(SIGINT, old_int);
-  std::signal(SIGTERM, old_term);
+  stop_on_signal.Restore();
   progress_->Finish();
   if (!writer_) {
     // Rank 0 reports a failure (this rank's included) and aborts every rank.

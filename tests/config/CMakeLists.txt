@@ -6,4 +6,4 @@ rotorlab_add_test(test_config
   DEPS config LABELS unit)
 rotorlab_add_test(test_io
   SOURCES io_test.cc log_format_doc_test.cc experiment_writer_test.cc
-  DEPS io LABELS unit)
+  DEPS io LABELS unit EDGE)

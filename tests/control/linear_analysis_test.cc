@@ -64,7 +64,7 @@ TEST(CharacteristicPolynomial, AgreesWithTraceAndDeterminantOnRandomMatrices) {
     EXPECT_NEAR(p(n), (n % 2 == 0 ? 1.0 : -1.0) * m.determinant(),
                 1e-10 * (1.0 + std::pow(m.norm(), n)));
     // Every eigenvalue is a root.
-    const Eigen::VectorXcd ev = Eigen::EigenSolver<MatrixXd>(m).eigenvalues();
+    const Eigen::VectorXcd ev = Poles(m);  // Eigen's EigenSolver
     for (int k = 0; k < n; ++k) {
       std::complex<double> value = 0.0;
       for (int i = 0; i <= n; ++i) value = value * ev(k) + p(i);

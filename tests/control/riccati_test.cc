@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "rotorlab/control/laws/linear_analysis.h"
 #include "rotorlab/core/rng.h"
 
 namespace rotorlab::laws {
@@ -105,7 +106,7 @@ TEST(Riccati, RandomStabilisableSystemsHaveSmallResidualAndHurwitzClosedLoop) {
     // Q > 0, so the stabilising P is positive definite.
     EXPECT_GT(Eigen::SelfAdjointEigenSolver<MatrixXd>(s.P).eigenvalues().minCoeff(), 0.0);
     EXPECT_LT((s.K - R.llt().solve(B.transpose() * s.P)).norm(), 1e-9 * (1.0 + s.K.norm()));
-    const Eigen::VectorXcd eig = Eigen::EigenSolver<MatrixXd>(A - B * s.K).eigenvalues();
+    const Eigen::VectorXcd eig = Poles(A - B * s.K);  // Eigen's EigenSolver
     EXPECT_LT(eig.real().maxCoeff(), 0.0);
     ++solved;
   }
@@ -208,7 +209,7 @@ TEST(Lyapunov, RandomHurwitzSystems) {
   Rng rng(7);
   for (int n = 1; n <= 12; ++n) {
     MatrixXd A = RandomMatrix(rng, n, n);
-    const double shift = Eigen::EigenSolver<MatrixXd>(A).eigenvalues().real().maxCoeff() + 0.5;
+    const double shift = Poles(A).real().maxCoeff() + 0.5;
     A -= shift * MatrixXd::Identity(n, n);
     const MatrixXd M = RandomMatrix(rng, n, n);
     for (const MatrixXd& C : {MatrixXd(M.transpose() * M), M}) {

@@ -4,7 +4,7 @@ rotorlab_add_test(test_experiment
                   SOURCES run_scoring_test.cc statistics_test.cc summary_test.cc sweep_test.cc
                   DEPS experiment LABELS unit)
 # The result files of a sweep (io): metrics.csv columns, plan.json, summary.json/md, their docs.
-rotorlab_add_test(test_sweep_output SOURCES sweep_output_test.cc DEPS io LABELS unit)
+rotorlab_add_test(test_sweep_output SOURCES sweep_output_test.cc DEPS io LABELS unit EDGE)
 # Every shipped scenario (S0-S7) with every paper preset, whole runs; reads scenarios/.
 rotorlab_add_test(test_experiment_scenarios SOURCES scenario_presets_test.cc
                   DEPS experiment config LABELS integration)

@@ -13,6 +13,8 @@
 #include <string>
 #include <utility>
 
+#include "rotorlab/control/laws/linear_analysis.h"
+
 namespace rotorlab::laws {
 namespace {
 
@@ -144,7 +146,9 @@ MatrixXd SchurSolution(const MatrixXd& A, const MatrixXd& G, const MatrixXd& Q) 
   }
   const MatrixXcd X1 = U.topLeftCorner(n, n);
   const MatrixXcd X2 = U.bottomLeftCorner(n, n);
-  Eigen::JacobiSVD<MatrixXcd> svd(X1);
+  // X1 is square, so JacobiSVD's QR preconditioner would never run; leaving it out keeps the
+  // results and halves this file's compile time (the complex QR templates are not instantiated).
+  Eigen::JacobiSVD<MatrixXcd, Eigen::NoQRPreconditioner> svd(X1);
   const auto& sv = svd.singularValues();
   if (!(sv(n - 1) > kMinRcondX1 * sv(0))) {
     Fail(
@@ -236,7 +240,7 @@ RiccatiSolution SolveContinuousRiccati(const MatrixXd& A, const MatrixXd& B, con
 
   sol.K = r_llt.solve(B.transpose() * sol.P);
   sol.relative_residual = best;
-  sol.closed_loop_eigenvalues = Eigen::EigenSolver<MatrixXd>(A - B * sol.K, false).eigenvalues();
+  sol.closed_loop_eigenvalues = Poles(A - B * sol.K);
   if (!(best <= kMaxAcceptedResidual)) {
     throw std::runtime_error(fmt::format(
         "SolveContinuousRiccati: solution is numerically unreliable (relative residual {:.3g})",

@@ -1,0 +1,34 @@
+#pragma once
+// Pieces shared by the subcommands that run many simulations (run, reproduce, sweep, tune, merge).
+
+#include <atomic>
+#include <stdexcept>
+
+namespace rotorlab::cli {
+
+// Bad input found before anything is written: one line on stderr, exit 2.
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// While one is alive, SIGINT and SIGTERM set Flag() (runners poll it and stop after the runs in
+// flight, so finished results are kept); a second signal ends the process the usual way.
+// Restore() (or the destructor) puts the previous handlers back.
+class StopOnSignal {
+ public:
+  StopOnSignal();
+  ~StopOnSignal();
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+
+  static std::atomic<bool>& Flag();
+  void Restore();
+
+ private:
+  using Handler = void (*)(int);
+  Handler old_int_ = nullptr;
+  Handler old_term_ = nullptr;
+  bool installed_ = false;
+};
+
+}  // namespace rotorlab::cli
