@@ -15,7 +15,9 @@ extern "C" void HandleStopSignal(int /*signal*/) {
 
 }  // namespace
 
-std::atomic<bool>& StopOnSignal::Flag() { return g_stop; }
+std::atomic<bool>& StopOnSignal::Flag() {
+  return g_stop;
+}
 
 StopOnSignal::StopOnSignal() {
   g_stop.store(false);
@@ -24,7 +26,9 @@ StopOnSignal::StopOnSignal() {
   installed_ = true;
 }
 
-StopOnSignal::~StopOnSignal() { Restore(); }
+StopOnSignal::~StopOnSignal() {
+  Restore();
+}
 
 void StopOnSignal::Restore() {
   if (!installed_) return;
