@@ -35,9 +35,10 @@ constexpr int kSweepRuns = 200;
 // Shortened: 200 whole 100-s runs (simulate + score) take about 40 s per repetition at --jobs 1.
 constexpr double kSweepHorizonS = 10.0;
 constexpr int kMemorySweepRuns = 2000;
-// Shortened to keep `make bench` short. Each worker's log grows with the horizon (53 columns at
-// 1 kHz: 4.2 MB at 10 s, 42 MB at 100 s); what the CLI keeps per run does not.
-constexpr double kMemorySweepHorizonS = 10.0;
+// The full 100-s horizon (about 90 s on two cores): each worker's reused log grows with the horizon
+// (53 columns at 1 kHz: 42 MB at 100 s), what the CLI keeps per run does not, so a shortened
+// horizon would understate the peak.
+constexpr double kMemorySweepHorizonS = 100.0;
 constexpr int kMemorySweepJobs = 2;
 
 // S1 x dlsdf on seeds 1..runs, every run cut to horizon_s (S1's disturbance starts at 25 s).
@@ -117,13 +118,14 @@ BENCHMARK(BM_Sweep200)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 
-// The command the issue's memory bound is about. The one place that names it: `rotorlab sweep`
-// (issue 7) can replace `run` here once it exists.
+// The command the issue's memory bound is about: a 2,000-run `rotorlab sweep`.
 std::vector<std::string> MemorySweepCommand(const fs::path& cli, const fs::path& experiment,
                                             const fs::path& out_dir) {
   return {cli.string(),
-          "run",
+          "sweep",
           experiment.string(),
+          "--seeds",
+          std::to_string(kMemorySweepRuns),
           "--out",
           out_dir.string(),
           "--quiet",

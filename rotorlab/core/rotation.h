@@ -35,6 +35,41 @@ inline EulerTrig CalcEulerTrig(const Vec3& euler) {
   return CalcEulerTrig(euler.x(), euler.y(), euler.z());
 }
 
+// Largest |d| for which SmallAngleSinCos is accurate to the last bit or so (the first omitted
+// Taylor terms, d^11/11! and d^10/10!, are below 2^-60 relative to the result).
+inline constexpr double kSmallAngleMaxRad = 0.0625;
+
+// sin d and cos d for |d| <= kSmallAngleMaxRad from their Taylor series (Horner form), about a
+// tenth of the library calls' cost.
+inline void SmallAngleSinCos(double d, double& sin_d, double& cos_d) {
+  const double d2 = d * d;
+  sin_d = d + d * d2 * (-1.0 / 6 + d2 * (1.0 / 120 + d2 * (-1.0 / 5040 + d2 * (1.0 / 362880))));
+  cos_d = 1.0 + d2 * (-0.5 + d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320))));
+}
+
+// The trigonometry of the angles euler + delta, from that of `euler` (`trig`) by the angle-addition
+// formulas when every |delta| is small: RK4's later stages sit within a fraction of a step of its
+// first, so this replaces nine library sin/cos pairs per step. Within about 2e-16 (absolute) of
+// CalcEulerTrig(euler + delta); larger increments (rates above ~60 rad/s at 1 ms) use the library.
+inline EulerTrig EulerTrigAfter(const Vec3& euler, const EulerTrig& trig, const Vec3& delta) {
+  if (!(std::abs(delta.x()) <= kSmallAngleMaxRad && std::abs(delta.y()) <= kSmallAngleMaxRad &&
+        std::abs(delta.z()) <= kSmallAngleMaxRad)) {
+    return CalcEulerTrig(euler + delta);
+  }
+  double sx, cx, sy, cy, sz, cz;
+  SmallAngleSinCos(delta.x(), sx, cx);
+  SmallAngleSinCos(delta.y(), sy, cy);
+  SmallAngleSinCos(delta.z(), sz, cz);
+  EulerTrig e;
+  e.cf = trig.cf * cx - trig.sf * sx;
+  e.sf = trig.sf * cx + trig.cf * sx;
+  e.ct = trig.ct * cy - trig.st * sy;
+  e.st = trig.st * cy + trig.ct * sy;
+  e.cp = trig.cp * cz - trig.sp * sz;
+  e.sp = trig.sp * cz + trig.cp * sz;
+  return e;
+}
+
 // Rotation body -> world for euler = (phi, theta, psi).
 inline Mat3 RotationZYX(const EulerTrig& e) {
   const double cf = e.cf, sf = e.sf, ct = e.ct, st = e.st, cp = e.cp, sp = e.sp;

@@ -104,31 +104,43 @@ namespace {
 // CalcDerivatives with its body inlined into the integrator: a stage's derivative then stays in
 // registers for the next stage, where the returned vector used to be stored and reloaded (its
 // 8-byte stores read back with 16-byte loads, which stalls store forwarding on every stage).
+// The attitude's sin and cos at each later stage come from the first stage's by angle addition
+// (EulerTrigAfter): the stage angles are eta + c k_eta with c k_eta a fraction of a step's turn.
+template <class GetTrig>
 [[gnu::always_inline]] inline StateVector StageDerivatives(const QuadrotorPlant& plant,
                                                            const StateVector& y,
-                                                           const PlantInput& u) {
-  return Derivatives(plant.params(), plant.options(), y, u,
-                     [&y] { return CalcEulerTrig(Euler(y)); });
+                                                           const PlantInput& u, GetTrig get_trig) {
+  return Derivatives(plant.params(), plant.options(), y, u, get_trig);
 }
 
 void Rk4Stages(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h,
-               const StateVector& k1) {
+               const StateVector& k1, const EulerTrig& trig) {
   const double h2 = 0.5 * h;
-  const StateVector k2 = StageDerivatives(plant, x + h2 * k1, u);
-  const StateVector k3 = StageDerivatives(plant, x + h2 * k2, u);
-  const StateVector k4 = StageDerivatives(plant, x + h * k3, u);
+  const Vec3 eta = Euler(x);
+  const StateVector k2 = StageDerivatives(
+      plant, x + h2 * k1, u, [&] { return EulerTrigAfter(eta, trig, h2 * Euler(k1)); });
+  const StateVector k3 = StageDerivatives(
+      plant, x + h2 * k2, u, [&] { return EulerTrigAfter(eta, trig, h2 * Euler(k2)); });
+  const StateVector k4 = StageDerivatives(plant, x + h * k3, u,
+                                          [&] { return EulerTrigAfter(eta, trig, h * Euler(k3)); });
   x += (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4);
 }
 
 }  // namespace
 
 void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h) {
-  Rk4Stages(plant, x, u, h, StageDerivatives(plant, x, u));
+  const EulerTrig trig = CalcEulerTrig(Euler(x));
+  Rk4Stages(plant, x, u, h, StageDerivatives(plant, x, u, [&trig] { return trig; }), trig);
 }
 
 void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h,
              const StateVector& xdot_start) {
-  Rk4Stages(plant, x, u, h, xdot_start);
+  Rk4Stages(plant, x, u, h, xdot_start, CalcEulerTrig(Euler(x)));
+}
+
+void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h,
+             const StateVector& xdot_start, const EulerTrig& trig) {
+  Rk4Stages(plant, x, u, h, xdot_start, trig);
 }
 
 void ApplyInstantRotors(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u) {

@@ -67,6 +67,9 @@ void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, d
 // (the simulator evaluates it once per step for the log and the integrating accelerometer).
 void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h,
              const StateVector& xdot_start);
+// ... and its attitude's trigonometry, trig = CalcEulerTrig(Euler(x)).
+void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h,
+             const StateVector& xdot_start, const EulerTrig& trig);
 
 // Without motor lag the rotors follow the command instantly: copy it into the state.
 void ApplyInstantRotors(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u);

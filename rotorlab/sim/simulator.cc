@@ -378,7 +378,7 @@ bool Simulation::Step(SimLog& log) {
 
   // 6. Integrate to t_n+1.
   StateVector next = x_;
-  StepRk4(plant_, next, input_, h_, xdot_start);
+  StepRk4(plant_, next, input_, h_, xdot_start, trig);
   if (scenario_.sensors.accel_averaging) {
     specific_force_sum_B_ += plant_.CalcSpecificForceB(x_, xdot_start, trig);
     ++specific_force_count_;

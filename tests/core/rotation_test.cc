@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -107,6 +108,72 @@ TEST(Rotation, SharedTrigonometryGivesTheClosedFormBits) {
         EXPECT_EQ(RotationZYX(eta), closed);
         EXPECT_EQ(ThrustDirectionW(trig), Vec3(closed.col(2)));
         EXPECT_EQ(ThrustDirectionW(eta), Vec3(closed.col(2)));
+      }
+    }
+  }
+}
+
+TEST(Rotation, SmallAngleSinCosIsTheLibraryToTheLastBits) {
+  // A dense grid over the whole range, both signs, and the tiny angles where sin d = d.
+  double worst_sin = 0.0, worst_cos = 0.0;
+  for (int i = -20000; i <= 20000; ++i) {
+    for (double d : {kSmallAngleMaxRad * i / 20000.0, 1e-9 * i}) {
+      double s = 0.0, c = 0.0;
+      SmallAngleSinCos(d, s, c);
+      if (d != 0.0)
+        worst_sin = std::max(worst_sin, std::abs(s - std::sin(d)) / std::abs(std::sin(d)));
+      worst_cos = std::max(worst_cos, std::abs(c - std::cos(d)));
+    }
+  }
+  const double eps = std::numeric_limits<double>::epsilon();  // 2^-52
+  EXPECT_LE(worst_sin, eps) << "relative error of sin, in units of 2^-52: " << worst_sin / eps;
+  EXPECT_LE(worst_cos, eps) << "absolute error of cos, in units of 2^-52: " << worst_cos / eps;
+  double s = 1.0, c = 0.0;
+  SmallAngleSinCos(0.0, s, c);
+  EXPECT_EQ(s, 0.0);
+  EXPECT_EQ(c, 1.0);
+}
+
+TEST(Rotation, EulerTrigAfterAnIncrementIsTheTrigOfTheSum) {
+  // Angles all round the circle (and beyond: yaw is not wrapped) and increments up to the bound.
+  double worst = 0.0;
+  for (double phi : {-1.4, -0.3, 0.0, 0.4, 1.1}) {
+    for (double theta : {-1.2, -0.0, 0.7}) {
+      for (double psi : {-7.0, -3.1, 0.0, 2.0, 3.14159, 12.5}) {
+        const Vec3 eta(phi, theta, psi);
+        const EulerTrig trig = CalcEulerTrig(eta);
+        for (double d : {-kSmallAngleMaxRad, -1e-3, -2e-7, 0.0, 5e-5, 0.02, kSmallAngleMaxRad}) {
+          const Vec3 delta(d, -0.5 * d, 0.9 * d);
+          const EulerTrig a = EulerTrigAfter(eta, trig, delta);
+          // The reference in extended precision: the double sum eta + delta would itself be off
+          // by up to half an ulp of the angle (9e-16 at |psi| = 12.5).
+          for (int axis = 0; axis < 3; ++axis) {
+            const long double angle = static_cast<long double>(eta[axis]) + delta[axis];
+            const double c[] = {a.cf, a.ct, a.cp}, sn[] = {a.sf, a.st, a.sp};
+            worst = std::max(worst, static_cast<double>(std::abs(c[axis] - std::cos(angle))));
+            worst = std::max(worst, static_cast<double>(std::abs(sn[axis] - std::sin(angle))));
+          }
+        }
+      }
+    }
+  }
+  // |sin|, |cos| <= 1: two roundings of the products and one of the sum, plus the series'.
+  EXPECT_LE(worst, 2.0 * std::numeric_limits<double>::epsilon()) << worst;
+}
+
+TEST(Rotation, EulerTrigAfterALargeIncrementUsesTheLibrary) {
+  const Vec3 eta(0.3, -0.2, 1.0);
+  const EulerTrig trig = CalcEulerTrig(eta);
+  for (const Vec3& delta : {Vec3(0.07, 0.0, 0.0), Vec3(0.0, -0.1, 0.0), Vec3(0.0, 0.0, 2.0),
+                            Vec3(std::nan(""), 0.0, 0.0)}) {
+    const EulerTrig a = EulerTrigAfter(eta, trig, delta);
+    const EulerTrig b = CalcEulerTrig(eta + delta);
+    for (const auto m : {&EulerTrig::cf, &EulerTrig::ct, &EulerTrig::cp, &EulerTrig::sf,
+                         &EulerTrig::st, &EulerTrig::sp}) {
+      if (std::isnan(b.*m)) {
+        EXPECT_TRUE(std::isnan(a.*m));
+      } else {
+        EXPECT_EQ(a.*m, b.*m);
       }
     }
   }

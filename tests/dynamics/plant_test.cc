@@ -38,6 +38,18 @@ std::vector<PlantOptions> AllOptions() {
           {PlantModel::kDesign, false}};
 }
 
+// Twenty states (k = 0..19) away from hover in every component, tilts within +-0.6 rad.
+StateVector VariedState(const QuadrotorPlant& plant, int k) {
+  const QuadrotorParams& p = plant.params();
+  StateVector x = plant.HoverState();
+  Position(x) = Vec3(0.1 * k, -0.2, 1.0);
+  Velocity(x) = Vec3(0.3, 0.05 * k, -0.1);
+  Euler(x) = Vec3(0.07 * k - 0.6, 0.4 - 0.05 * k, 0.9 * k - 5.0);
+  BodyRate(x) = Vec3(0.5, -0.3 + 0.02 * k, 0.8);
+  RotorSpeed(x) = SpeedsFor(p, (0.8 + 0.02 * k) * p.hover_thrust_N(), Vec3(0.02, 0.01, -0.003));
+  return x;
+}
+
 // T-M1: hover is an equilibrium of every model variant.
 TEST(Plant, HoverIsEquilibrium) {
   for (const QuadrotorParams& p : {PaperAirframe(), RealisticAirframe()}) {
@@ -532,12 +544,7 @@ TEST(Plant, SharedTrigonometryGivesTheSameBits) {
   for (const PlantOptions& options : AllOptions()) {
     const QuadrotorPlant plant(p, options);
     for (int k = 0; k < 20; ++k) {
-      StateVector x = plant.HoverState();
-      Position(x) = Vec3(0.1 * k, -0.2, 1.0);
-      Velocity(x) = Vec3(0.3, 0.05 * k, -0.1);
-      Euler(x) = Vec3(0.07 * k - 0.6, 0.4 - 0.05 * k, 0.9 * k - 5.0);
-      BodyRate(x) = Vec3(0.5, -0.3 + 0.02 * k, 0.8);
-      RotorSpeed(x) = SpeedsFor(p, (0.8 + 0.02 * k) * p.hover_thrust_N(), Vec3(0.02, 0.01, -0.003));
+      const StateVector x = VariedState(plant, k);
       PlantInput u = HoldRotors(x);
       u.rotor_speed_cmd *= 1.05;
       u.effects.force_W = Vec3(0.3, -0.1, 0.2);
@@ -556,6 +563,35 @@ TEST(Plant, SharedTrigonometryGivesTheSameBits) {
       StepRk4(plant, y1, u, 1e-3);
       StepRk4(plant, y2, u, 1e-3, xdot);
       EXPECT_EQ(y1, y2);
+    }
+  }
+}
+
+// StepRk4 against the textbook scheme built from CalcDerivatives alone: the later stages' attitude
+// trigonometry comes from the first stage's by angle addition (EulerTrigAfter), so the two agree to
+// rounding, including body rates fast enough to take the library path.
+TEST(Plant, Rk4IsTheTextbookSchemeToRounding) {
+  const QuadrotorParams p = PaperAirframe();
+  for (const PlantOptions& options : AllOptions()) {
+    const QuadrotorPlant plant(p, options);
+    for (int k = 0; k < 40; ++k) {
+      StateVector x = VariedState(plant, k % 20);
+      // Then x 200, up to 200 rad/s: past kSmallAngleMaxRad for h/2 = 0.5 ms above 125 rad/s.
+      if (k >= 20) BodyRate(x) *= 200.0;
+      PlantInput u = HoldRotors(x);
+      u.rotor_speed_cmd *= 1.05;
+      const double h = 1e-3;
+      const StateVector k1 = plant.CalcDerivatives(x, u);
+      const StateVector k2 = plant.CalcDerivatives(x + 0.5 * h * k1, u);
+      const StateVector k3 = plant.CalcDerivatives(x + 0.5 * h * k2, u);
+      const StateVector k4 = plant.CalcDerivatives(x + h * k3, u);
+      const StateVector textbook = x + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4);
+      StateVector y = x;
+      StepRk4(plant, y, u, h);
+      for (int i = 0; i < kStateSize; ++i) {
+        EXPECT_NEAR(y[i], textbook[i], 1e-15 * (1.0 + std::abs(textbook[i])))
+            << "state " << i << ", case " << k;
+      }
     }
   }
 }
