@@ -12,9 +12,25 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Output set index of the Table 4 rule "if L_o is set i and L_sn is set j".
-constexpr double Table4Index(int i, int j) {
-  return LabelIndex(kTable4.Output(LabelFromIndex(i), LabelFromIndex(j)));
+// Output set index of the Table 4 rule "if L_o is set i and L_sn is set j", i, j in -3..3, as a
+// table of doubles built from kTable4 at compile time: the evaluator then reads four numbers
+// instead of mapping labels and converting integers (a third of FLC2's time).
+struct Table4Indices {
+  double k[7][7];
+};
+constexpr Table4Indices kTable4Indices = [] {
+  Table4Indices t{};
+  for (int i = -kMaxIndex; i <= kMaxIndex; ++i) {
+    for (int j = -kMaxIndex; j <= kMaxIndex; ++j) {
+      t.k[i + kMaxIndex][j + kMaxIndex] =
+          LabelIndex(kTable4.Output(LabelFromIndex(i), LabelFromIndex(j)));
+    }
+  }
+  return t;
+}();
+
+double Table4Index(int i, int j) {
+  return kTable4Indices.k[i + kMaxIndex][j + kMaxIndex];
 }
 
 }  // namespace
