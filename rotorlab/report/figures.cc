@@ -835,7 +835,8 @@ class Planner {
     std::string& b = f.body;
     b = Preamble() +
         fmt::format(
-            "set multiplot layout 2,3 margins 0.075,0.99,{},0.88 spacing 0.08,{} title {} font "
+            "set multiplot layout 2,3 rowsfirst downwards margins 0.075,0.99,{},0.88 spacing "
+            "0.08,{} title {} font "
             "title_font\n",
             controllers.size() > kMaxOverlaid ? "0.13" : "0.08",
             controllers.size() > kMaxOverlaid ? "0.17" : "0.12", Q(f.title)) +
@@ -853,6 +854,7 @@ class Planner {
                      {"i", "controller", "mean", "ci95_low", "ci95_high", "n", "colour"});
       std::string unit, better;
       bool negative = false;
+      double largest = 0.0;  // of |mean| and |CI ends| over the controllers
       std::vector<std::size_t> missing;
       for (std::size_t i = 0; i < controllers.size(); ++i) {
         const json* g = r_.GroupSummary(scenario, controllers[i]);
@@ -867,11 +869,14 @@ class Planner {
           if (ms["mean"].is_number()) {
             mean = Num(ms["mean"].get<double>());
             negative = negative || ms["mean"].get<double>() < 0.0;
+            largest = std::max(largest, std::abs(ms["mean"].get<double>()));
           }
           if (ms["ci95"].is_array() && ms["ci95"].size() == 2) {
             low = Num(ms["ci95"][0].get<double>());
             high = Num(ms["ci95"][1].get<double>());
             negative = negative || ms["ci95"][0].get<double>() < 0.0;
+            largest = std::max({largest, std::abs(ms["ci95"][0].get<double>()),
+                                std::abs(ms["ci95"][1].get<double>())});
           }
           if (ms["n"].is_number()) n = fmt::format("{}", ms["n"].get<std::size_t>());
         }
@@ -896,8 +901,18 @@ class Planner {
         b += "set yrange [0:1]\nunset xzeroaxis\nplot 1/0 notitle\n";
         continue;
       }
-      b += negative ? "set yrange [*:*]\nset xzeroaxis lt -1\n"
-                    : "set yrange [0:*]\nunset xzeroaxis\n";
+      if (largest == 0.0) {
+        // Zero in every run (no deviation on S2, say): bars of height 0 are invisible, so each
+        // controller's panel slot says "0" (and gnuplot gets a range instead of an empty one).
+        for (std::size_t i = 0; i < controllers.size(); ++i) {
+          if (std::find(missing.begin(), missing.end(), i) != missing.end()) continue;
+          b += fmt::format("set label {} \"0\" at {}, graph 0.06 center front\n", 10 + i, i);
+        }
+        b += "set yrange [0:1]\nunset xzeroaxis\n";
+      } else {
+        b += negative ? "set yrange [*:*]\nset xzeroaxis lt -1\n"
+                      : "set yrange [0:*]\nunset xzeroaxis\n";
+      }
       b += fmt::format(
           "plot \"{0}.dat\" index {1} using 1:3:7 with boxes fillstyle solid 0.85 border lc rgb "
           "\"#333333\" lc rgb variable, \\\n  \"\" index {1} using 1:4:(0):($5-$4) with vectors "
@@ -1160,11 +1175,11 @@ class Planner {
     // legend goes (in the right margin).
     constexpr double kTop = 0.92, kBottom = 0.06, kGap = 0.05;
     const double row_height = (kTop - kBottom - 3 * kGap) / 4.0;
-    b = Preamble() +
-        fmt::format(
-            "set multiplot layout 4,2 columnsfirst margins 0.07,0.87,{},{} spacing 0.09,{} "
-            "title {} font title_font\n",
-            Num(kBottom), Num(kTop), Num(kGap), Q(f.title));
+    b = Preamble() + fmt::format(
+                         "set multiplot layout 4,2 columnsfirst downwards margins 0.07,0.87,{},{} "
+                         "spacing 0.09,{} "
+                         "title {} font title_font\n",
+                         Num(kBottom), Num(kTop), Num(kGap), Q(f.title));
     for (int column = 0; column < 2; ++column) {
       const bool window = column == 1;
       if (window && !zoom) break;
@@ -1247,7 +1262,9 @@ FigurePlan PlanFigures(const Results& results) {
 
 std::string FigureScript(const Figure& figure) {
   // `reset session`: the report runs many scripts in one gnuplot, and `reset` alone keeps some
-  // state (the multiplot fill order, user variables).
+  // state (user variables). Even `reset session` keeps the multiplot fill order in gnuplot 5.4
+  // (a metrics figure drawn after an inputs figure came out columns first), so every
+  // `set multiplot layout` states its order and direction.
   std::string s = fmt::format(
       "# {}\n# Data: {}.dat, from {}.\n# Drawn by `rotorlab report`; run `gnuplot {}.gp` in this "
       "folder to draw it again.\nreset session\n",

@@ -302,6 +302,51 @@ TEST(PlanFigures, BarsHoldTheSummaryStatistics) {
   EXPECT_NE(bars->body.find("set label 10 \"n/a\""), std::string::npos);
 }
 
+// A metric that is zero in every run (no deviated time on S2, say) draws no visible bar: its panel
+// says "0" at each controller and gets a range, not an empty one gnuplot complains about.
+TEST(PlanFigures, AllZeroBarsSayZero) {
+  Results results = MakeResults({{"a"}, {"b"}});
+  for (json& g : results.summary["groups"]) {
+    g["metrics"]["chattering_pct"]["mean"] = 0.0;
+    g["metrics"]["chattering_pct"]["ci95"] = {0.0, 0.0};
+  }
+  const FigurePlan plan = PlanFigures(results);
+  const Figure* bars = Find(plan, "s1.st.metrics");
+  ASSERT_NE(bars, nullptr);
+  const std::string& body = bars->body;
+  const std::size_t panel = body.find("set title \"chattering_pct");
+  ASSERT_NE(panel, std::string::npos);
+  const std::size_t next = body.find("plot ", panel);
+  const std::string before_plot = body.substr(0, next);
+  const std::size_t labels = before_plot.rfind("unset label");
+  ASSERT_NE(labels, std::string::npos);
+  const std::string setup = before_plot.substr(labels);
+  EXPECT_NE(setup.find("set label 10 \"0\" at 0,"), std::string::npos) << setup;
+  EXPECT_NE(setup.find("set label 11 \"0\" at 1,"), std::string::npos) << setup;
+  EXPECT_NE(setup.find("set yrange [0:1]"), std::string::npos) << setup;
+  // The panels with numbers keep their automatic range.
+  EXPECT_NE(body.find("set yrange [0:*]"), std::string::npos);
+}
+
+// gnuplot 5.4 carries the multiplot fill order from one script to the next even over
+// `reset session`, and the report draws many scripts in one gnuplot: each layout must say its own.
+TEST(PlanFigures, EveryMultiplotStatesItsFillOrder) {
+  const FigurePlan plan = PlanFigures(MakeResults({{"a"}, {"b"}}));
+  int layouts = 0;
+  for (const Figure& f : plan.figures) {
+    std::istringstream body(FigureScript(f));
+    for (std::string line; std::getline(body, line);) {
+      if (line.find("set multiplot layout") == std::string::npos) continue;
+      ++layouts;
+      EXPECT_TRUE(line.find(" rowsfirst ") != std::string::npos ||
+                  line.find(" columnsfirst ") != std::string::npos)
+          << f.id << ": " << line;
+      EXPECT_NE(line.find(" downwards "), std::string::npos) << f.id << ": " << line;
+    }
+  }
+  EXPECT_GE(layouts, 4);
+}
+
 TEST(PlanFigures, EveryControllerKeepsItsColour) {
   const Results results = MakeResults({{"a"}, {"b"}, {"c"}});
   const FigurePlan plan = PlanFigures(results);
