@@ -3,11 +3,11 @@
 // channel the surface and reaching gains, the linearised K_p, K_d inside the boundary layer, the
 // closed-loop characteristic polynomial and its poles, and the attitude LQR problem (A, B, Q, R, P,
 // K) whose Riccati solution defines the sliding slopes.
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "rotorlab/config/scenario_reader.h"
@@ -92,8 +92,11 @@ json Analyze(const ScenarioParams& s) {
   out["scenario"] = s.name;
   out["controller"] = std::string(ControllerName(s.controller));
   out["model"] = {{"airframe", m.name},
-                  {"b_phi", b[3]}, {"b_theta", b[4]}, {"b_psi", b[5]},
-                  {"a1", (J.y() - J.z()) / J.x()}, {"a2", (J.z() - J.x()) / J.y()},
+                  {"b_phi", b[3]},
+                  {"b_theta", b[4]},
+                  {"b_psi", b[5]},
+                  {"a1", (J.y() - J.z()) / J.x()},
+                  {"a2", (J.z() - J.x()) / J.y()},
                   {"a3", (J.x() - J.y()) / J.z()}};
   json channels = json::array();
   json notes = json::array();
@@ -122,12 +125,12 @@ json Analyze(const ScenarioParams& s) {
             ch["lqr_weight_q"] = laws::LqrWeightFromSlidingSlope(b[c], lambda);
             channels.push_back(ch);
           }
-          out["attitude_lqr_surface"] =
-              AttitudeLqrJson(m, laws::AttitudeWeightsForSlopes(m, lambda_att), Vec3::Zero(),
-                              Vec3::Ones());
+          out["attitude_lqr_surface"] = AttitudeLqrJson(
+              m, laws::AttitudeWeightsForSlopes(m, lambda_att), Vec3::Zero(), Vec3::Ones());
           notes.push_back(
               "linearised gains hold inside the boundary layer (|xi_sn + xi_o| <= 0.2 for the "
-              "fuzzy laws, |s| <= phi_s for sat); sign(s) has no linearisation, the table shows the "
+              "fuzzy laws, |s| <= phi_s for sat); sign(s) has no linearisation, the table shows "
+              "the "
               "boundary-layer equivalent");
         } else if constexpr (std::is_same_v<P, LqrParams>) {
           for (int c = 0; c < 3; ++c) {
@@ -135,8 +138,8 @@ json Analyze(const ScenarioParams& s) {
                 1.0, p.position_q[c] / p.position_r[c], p.position_qd[c] / p.position_r[c]);
             channels.push_back(SecondOrderChannel(kChannelNames[c], 1.0, d.k1, d.k2));
           }
-          out["attitude_lqr_surface"] = AttitudeLqrJson(m, p.attitude_q, p.attitude_qd,
-                                                        p.attitude_r);
+          out["attitude_lqr_surface"] =
+              AttitudeLqrJson(m, p.attitude_q, p.attitude_qd, p.attitude_r);
         } else if constexpr (std::is_same_v<P, PdParams>) {
           for (int c = 0; c < 6; ++c) {
             const double kp = c < 3 ? p.position_kp[c] : p.attitude_kp[c - 3];
@@ -158,8 +161,9 @@ json Analyze(const ScenarioParams& s) {
     const double wn_inner = std::sqrt(channels[3]["linearised_kp"].get<double>());
     out["outer_inner_bandwidth_ratio"] = wn_inner / wn_outer;
   }
-  notes.push_back("observer poles and the joint error system of spec eq. 42 appear once a "
-                  "disturbance observer is configured");
+  notes.push_back(
+      "observer poles and the joint error system of spec eq. 42 appear once a "
+      "disturbance observer is configured");
   out["notes"] = notes;
   return out;
 }

@@ -2,11 +2,11 @@
 // the reaching law's rule base as fuzzylite FLL text, so it can be opened in fuzzylite tools. The
 // rule base is the same for every channel; --channel adds that channel's input scaling (lambda,
 // phi_s, beta_r, g_sn, g_o) as comments, from the scenario's gains or the controller's defaults.
+#include <fmt/format.h>
+
 #include <map>
 #include <optional>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "commands.h"
 #include "rotorlab/config/scenario_reader.h"
@@ -26,11 +26,13 @@ struct ExportOptions {
 
 const SlidingChannelGains& ChannelGains(const SlidingModeParams& p, const std::string& channel) {
   const std::map<std::string, const SlidingChannelGains*> channels = {
-      {"x", &p.x}, {"y", &p.y}, {"z", &p.z}, {"roll", &p.roll}, {"pitch", &p.pitch}, {"yaw", &p.yaw}};
+      {"x", &p.x},       {"y", &p.y},         {"z", &p.z},
+      {"roll", &p.roll}, {"pitch", &p.pitch}, {"yaw", &p.yaw}};
   const auto it = channels.find(channel);
   if (it == channels.end()) {
-    throw ConfigError(ConfigError::Location{"--channel", 0, "channel"},
-                      fmt::format("unknown channel '{}' (valid: x, y, z, roll, pitch, yaw)", channel));
+    throw ConfigError(
+        ConfigError::Location{"--channel", 0, "channel"},
+        fmt::format("unknown channel '{}' (valid: x, y, z, roll, pitch, yaw)", channel));
   }
   return *it->second;
 }
@@ -40,7 +42,8 @@ const SlidingChannelGains& ChannelGains(const SlidingModeParams& p, const std::s
 void RegisterExportFll(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<ExportOptions>();
   auto* cmd = app.add_subcommand("export-fll", "Write a fuzzy reaching law as fuzzylite FLL text");
-  cmd->add_option("--controller", opt->controller, "fsmc (7x7 rule table) or dlsdf (signed distance)")
+  cmd->add_option("--controller", opt->controller,
+                  "fsmc (7x7 rule table) or dlsdf (signed distance)")
       ->required()
       ->check(CLI::IsMember({"fsmc", "dlsdf"}));
   cmd->add_option("--channel", opt->channel, "x, y, z, roll, pitch or yaw: add its input scaling");

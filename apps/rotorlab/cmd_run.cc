@@ -27,52 +27,32 @@ namespace fs = std::filesystem;
 
 struct RunOptions {
   std::string experiment;  // file or built-in name; empty for reproduce
-  std::string out_dir;
-  int jobs = 0;
   std::optional<int> seeds;
-  std::vector<std::string> overrides;
-  bool logs = false;
-  bool resume = false;
-  bool overwrite = false;
-  bool quiet = false;
-  bool report = false;  // draw the figures and report.html at the end (cmd_report.cc)
+  SessionOptions session;  // --out, --jobs, --set, --logs, --resume, --overwrite, --quiet
+  bool report = false;     // draw the figures and report.html at the end (cmd_report.cc)
 };
 
 int RunExperimentCommand(const RunOptions& opt, const char* command) {
   ExperimentPlan plan;
   try {
-    CheckSeedsAndJobs(opt.seeds, opt.jobs);
-    plan = LoadExperimentPlan(opt.experiment, opt.seeds, opt.overrides);
+    CheckSeedsAndJobs(opt.seeds, opt.session.jobs);
+    plan = LoadExperimentPlan(opt.experiment, opt.seeds, opt.session.overrides);
   } catch (const ConfigError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return kExitBadInput;
   }
-  SessionOptions session;
+  SessionOptions session = opt.session;
   session.command = command;
   session.source = opt.experiment.empty() ? "builtin:reproduce" : opt.experiment;
-  session.out_dir = opt.out_dir;
-  session.jobs = opt.jobs;
-  session.overrides = opt.overrides;
-  session.logs = opt.logs;
-  session.resume = opt.resume;
-  session.overwrite = opt.overwrite;
-  session.quiet = opt.quiet;
   session.traces = true;
   const int code = RunExperimentSession(plan, session);
   if (code != kExitOk || !opt.report) return code;
-  return WriteExperimentReport(opt.out_dir, opt.jobs, "gnuplot", opt.quiet);
+  return WriteExperimentReport(session.out_dir, session.jobs, "gnuplot", session.quiet);
 }
 
 void AddCommonOptions(CLI::App* cmd, RunOptions& opt) {
-  cmd->add_option("--out", opt.out_dir, "output directory")->required();
-  cmd->add_option("--jobs", opt.jobs, "worker threads (default: all cores)");
+  AddSessionOptions(cmd, opt.session, "worker threads (default: all cores)");
   cmd->add_option("--seeds", opt.seeds, "use seeds 1..N instead of the experiment's");
-  cmd->add_option("--set", opt.overrides,
-                  "override a scenario key in every run: dotted.key=value (repeatable)");
-  cmd->add_flag("--logs", opt.logs, "also write each run's log.csv under DIR/runs/");
-  cmd->add_flag("--resume", opt.resume, "keep the finished runs in DIR and run the rest");
-  cmd->add_flag("--overwrite", opt.overwrite, "replace an experiment already in DIR");
-  cmd->add_flag("--quiet", opt.quiet, "no progress output");
 }
 
 }  // namespace

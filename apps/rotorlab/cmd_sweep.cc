@@ -29,17 +29,11 @@ constexpr const char* kGridFlag = "--grid";
 
 struct SweepOptions {
   std::string experiment;
-  std::string out_dir;
-  int jobs = 0;
   int seeds = 0;
   std::vector<std::string> grid;
-  std::vector<std::string> overrides;
   std::string shard;
-  bool logs = false;
-  bool resume = false;
-  bool overwrite = false;
-  bool quiet = false;
   bool mpi = false;
+  SessionOptions session;  // --out, --jobs, --set, --logs, --resume, --overwrite, --quiet
 };
 
 // A grid point's plan failed to load. The scenario reader names a command-line override "--set";
@@ -58,7 +52,7 @@ struct SweepOptions {
 }
 
 SweepPlan LoadSweep(const SweepOptions& opt, std::optional<Shard>& shard) {
-  CheckSeedsAndJobs(opt.seeds, opt.jobs);
+  CheckSeedsAndJobs(opt.seeds, opt.session.jobs);
   std::vector<GridAxis> grid;
   try {
     grid = ParseGrid(opt.grid);
@@ -66,7 +60,7 @@ SweepPlan LoadSweep(const SweepOptions& opt, std::optional<Shard>& shard) {
     throw ConfigError(kGridFlag, 0, "", e.what());
   }
   for (const GridAxis& axis : grid) {
-    for (const std::string& set : opt.overrides) {
+    for (const std::string& set : opt.session.overrides) {
       if (KeysOverlap(axis.key, set.substr(0, set.find('=')))) {
         throw ConfigError(kGridFlag, 0, axis.key,
                           fmt::format("also set by --set {}; give the key in one place", set));
@@ -82,7 +76,7 @@ SweepPlan LoadSweep(const SweepOptions& opt, std::optional<Shard>& shard) {
   }
 
   // The experiment with the --set values alone first: its own errors keep their own names.
-  ExperimentPlan base = LoadExperimentPlan(opt.experiment, opt.seeds, opt.overrides);
+  ExperimentPlan base = LoadExperimentPlan(opt.experiment, opt.seeds, opt.session.overrides);
   std::vector<ExperimentPlan> points;
   const std::size_t n = GridPointCount(grid);
   if (grid.empty()) {
@@ -91,7 +85,7 @@ SweepPlan LoadSweep(const SweepOptions& opt, std::optional<Shard>& shard) {
     base = ExperimentPlan();
     points.reserve(n);
     for (std::size_t p = 0; p < n; ++p) {
-      std::vector<std::string> overrides = opt.overrides;
+      std::vector<std::string> overrides = opt.session.overrides;
       for (std::string& o : GridPointOverrides(grid, p)) overrides.push_back(std::move(o));
       try {
         points.push_back(LoadExperimentPlan(opt.experiment, opt.seeds, overrides));
@@ -158,16 +152,9 @@ int SweepCommand(const SweepOptions& opt) {
     return code;
   }
 
-  SessionOptions session;
+  SessionOptions session = opt.session;
   session.command = "sweep";
   session.source = opt.experiment;
-  session.out_dir = opt.out_dir;
-  session.jobs = opt.jobs;
-  session.overrides = opt.overrides;
-  session.logs = opt.logs;
-  session.resume = opt.resume;
-  session.overwrite = opt.overwrite;
-  session.quiet = opt.quiet;
   SweepSession extras;
   extras.sweep = &*sweep;
   extras.shard = shard;
@@ -189,19 +176,12 @@ void RegisterSweep(CLI::App& app, int& exit_code) {
   cmd->add_option("--grid", opt->grid,
                   "a grid axis: dotted.key=v1,v2,... (repeatable; the points are the Cartesian "
                   "product, the first --grid varying slowest)");
-  cmd->add_option("--set", opt->overrides,
-                  "override a scenario key in every run: dotted.key=value (repeatable)");
-  cmd->add_option("--out", opt->out_dir, "output directory")->required();
-  cmd->add_option("--jobs", opt->jobs, "worker threads (per MPI rank; default: all cores)");
+  AddSessionOptions(cmd, opt->session, "worker threads (per MPI rank; default: all cores)");
   cmd->add_option("--shard", opt->shard,
                   "run only shard I of N (1-based: runs with index % N == I - 1) into DIR; "
                   "combine the shards with `rotorlab merge`");
   cmd->add_flag("--mpi", opt->mpi,
                 "split the runs across the ranks of `mpirun -np K`; rank 0 writes the outputs");
-  cmd->add_flag("--logs", opt->logs, "also write each run's log.csv under DIR/runs/");
-  cmd->add_flag("--resume", opt->resume, "keep the finished runs in DIR and run the rest");
-  cmd->add_flag("--overwrite", opt->overwrite, "replace an experiment already in DIR");
-  cmd->add_flag("--quiet", opt->quiet, "no progress output");
   cmd->callback([opt, &exit_code] { exit_code = SweepCommand(*opt); });
 }
 

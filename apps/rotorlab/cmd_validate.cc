@@ -1,8 +1,8 @@
 // `rotorlab validate FILE...`: parse and validate scenario files; one line per file.
+#include <fmt/format.h>
+
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "commands.h"
 #include "rotorlab/config/scenario_reader.h"

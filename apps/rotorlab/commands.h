@@ -1,12 +1,12 @@
 #pragma once
 // Subcommands of the rotorlab CLI. Each Register* adds its CLI11 subcommand; the callback sets the
-// process exit code. Exit codes: 0 success, 1 internal/IO failure, 2 bad input (one line on stderr).
+// process exit code. Exit codes: 0 success, 1 internal/IO failure, 2 bad input (one line on
+// stderr).
 
+#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "rotorlab/experiment/experiment_plan.h"
 #include "rotorlab/sim/scenario.h"

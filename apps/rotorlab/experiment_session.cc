@@ -4,6 +4,7 @@
 #include <sys/utsname.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
 #include <ctime>
@@ -404,6 +405,17 @@ fs::path RunDir(const fs::path& out, const RunSpec& run, bool sweep) {
 int RunExperimentSession(const ExperimentPlan& plan, const SessionOptions& opt,
                          const SweepSession* sweep) {
   return Session(plan, opt, sweep).Execute();
+}
+
+void AddSessionOptions(CLI::App* cmd, SessionOptions& session, const std::string& jobs_help) {
+  cmd->add_option("--out", session.out_dir, "output directory")->required();
+  cmd->add_option("--jobs", session.jobs, jobs_help);
+  cmd->add_option("--set", session.overrides,
+                  "override a scenario key in every run: dotted.key=value (repeatable)");
+  cmd->add_flag("--logs", session.logs, "also write each run's log.csv under DIR/runs/");
+  cmd->add_flag("--resume", session.resume, "keep the finished runs in DIR and run the rest");
+  cmd->add_flag("--overwrite", session.overwrite, "replace an experiment already in DIR");
+  cmd->add_flag("--quiet", session.quiet, "no progress output");
 }
 
 }  // namespace rotorlab::cli

@@ -22,6 +22,10 @@
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 #include "mpi_world.h"
 #include "rotorlab/experiment/experiment_plan.h"
 #include "rotorlab/experiment/sweep.h"
@@ -44,6 +48,10 @@ struct SessionOptions {
   // `rotorlab report` draws from; run and reproduce do, a sweep does not.
   bool traces = false;
 };
+
+// Binds the options every experiment-running command shares to `session`: --out (required),
+// --jobs (`jobs_help`), --set, --logs, --resume, --overwrite, --quiet.
+void AddSessionOptions(CLI::App* cmd, SessionOptions& session, const std::string& jobs_help);
 
 // A sweep's extras. `shard` and `mpi` are optional.
 struct SweepSession {
