@@ -460,6 +460,30 @@ class Planner {
   }
 
   // x, y, z against the reference and the error norm, one panel each.
+  // Three stacked panels, one per axis: the reference (data block `ref`, its column = the
+  // group's + 3) dashed under each group's trace (block i, column `axes[a].second`). The key sits
+  // on the first panel only; `xlabel_last` puts "t [s]" under the last.
+  std::string OverlaidAxes(const Figure& f, int ref, const std::vector<const GroupRun*>& groups,
+                           const std::array<std::pair<const char*, int>, 3>& axes,
+                           bool xlabel_last) const {
+    std::string b;
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      if (xlabel_last && a + 1 == axes.size()) b += "set xlabel \"t [s]\"\n";
+      b += fmt::format("set ylabel {}\n", Q(axes[a].first));
+      b += fmt::format("plot \"{}.dat\" index {} using 1:{} with lines {} dt 2 title \"reference\"",
+                       f.id, ref, axes[a].second + 3, LineStyle(kReference, 1.4));
+      for (std::size_t i = 0; i < groups.size(); ++i) {
+        b += fmt::format(", \\\n  \"\" index {} using 1:{} with lines {} title {}", i,
+                         axes[a].second,
+                         LineStyle(Colour(groups[i]->controller), OverlaidWidth(i, groups.size())),
+                         Q(LegendLabel(r_, *groups[i])));
+      }
+      b += "\n";
+      if (a == 0) b += "unset key\nunset label 1\n";
+    }
+    return b;
+  }
+
   void Position(const Study& st, const std::string& scenario, const std::string& section,
                 const std::vector<const GroupRun*>& groups, std::optional<double> onset,
                 bool step) {
@@ -500,21 +524,7 @@ class Planner {
     f.data = data.Take();
     std::string& b = f.body;
     b = Preamble() + StackedLayout(4, 1, f) + KeyInRightMargin(f) + OnsetMarks(onset, true);
-    const std::array<std::pair<const char*, int>, 3> axes = {
-        {{"x [m]", 2}, {"y [m]", 3}, {"z [m]", 4}}};
-    for (std::size_t a = 0; a < axes.size(); ++a) {
-      b += fmt::format("set ylabel {}\n", Q(axes[a].first));
-      b += fmt::format("plot \"{}.dat\" index {} using 1:{} with lines {} dt 2 title \"reference\"",
-                       f.id, ref, axes[a].second + 3, LineStyle(kReference, 1.4));
-      for (std::size_t i = 0; i < groups.size(); ++i) {
-        b += fmt::format(", \\\n  \"\" index {} using 1:{} with lines {} title {}", i,
-                         axes[a].second,
-                         LineStyle(Colour(groups[i]->controller), OverlaidWidth(i, groups.size())),
-                         Q(LegendLabel(r_, *groups[i])));
-      }
-      b += "\n";
-      if (a == 0) b += "unset key\nunset label 1\n";
-    }
+    b += OverlaidAxes(f, ref, groups, {{{"x [m]", 2}, {"y [m]", 3}, {"z [m]", 4}}}, false);
     b += "set xlabel \"t [s]\"\nset ylabel \"‖p_ref − p‖ [m]\"\n" + ErrorRange(groups, step);
     b += ThresholdLabel();
     b += fmt::format("plot {} with lines lc rgb \"#888888\" dt 2 lw 1.2 notitle",
@@ -632,22 +642,8 @@ class Planner {
     const int ref = ReferenceBlock(groups);
     std::string& b = f.body;
     b = Preamble() + StackedLayout(3, 1, f) + KeyInRightMargin(f) + OnsetMarks(onset, true);
-    const std::array<std::pair<const char*, int>, 3> axes = {
-        {{"v_x [m/s]", 2}, {"v_y [m/s]", 3}, {"v_z [m/s]", 4}}};
-    for (std::size_t a = 0; a < axes.size(); ++a) {
-      if (a + 1 == axes.size()) b += "set xlabel \"t [s]\"\n";
-      b += fmt::format("set ylabel {}\n", Q(axes[a].first));
-      b += fmt::format("plot \"{}.dat\" index {} using 1:{} with lines {} dt 2 title \"reference\"",
-                       f.id, ref, axes[a].second + 3, LineStyle(kReference, 1.4));
-      for (std::size_t i = 0; i < groups.size(); ++i) {
-        b += fmt::format(", \\\n  \"\" index {} using 1:{} with lines {} title {}", i,
-                         axes[a].second,
-                         LineStyle(Colour(groups[i]->controller), OverlaidWidth(i, groups.size())),
-                         Q(LegendLabel(r_, *groups[i])));
-      }
-      b += "\n";
-      if (a == 0) b += "unset key\nunset label 1\n";
-    }
+    b += OverlaidAxes(f, ref, groups, {{{"v_x [m/s]", 2}, {"v_y [m/s]", 3}, {"v_z [m/s]", 4}}},
+                      true);
     b += "unset multiplot\n";
   }
 
