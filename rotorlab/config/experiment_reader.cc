@@ -27,6 +27,7 @@
 #include "rotorlab/config/yaml_text.h"
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/core/fnv1a.h"
+#include "rotorlab/core/override_key.h"
 
 namespace rotorlab {
 namespace {
@@ -69,24 +70,6 @@ constexpr std::string_view kOverrideSource = "--set";  // the scenario reader's 
 // An override blamed for an error must share a key with it; an empty key shares none.
 bool IsUnderKey(std::string_view key, std::string_view prefix) {
   return !prefix.empty() && IsUnder(key, prefix);
-}
-
-// The scenario reader's canonical form of an override key ("a.0.b" and "a[0].b" -> "a[0].b"),
-// which is how it names the key in its errors.
-std::string CanonicalOverrideKey(std::string_view key) {
-  std::string out;
-  std::size_t start = 0;
-  while (start <= key.size()) {
-    std::size_t end = key.find_first_of(".[", start);
-    if (end == std::string_view::npos) end = key.size();
-    std::string_view part = key.substr(start, end - start);
-    if (!part.empty() && part.back() == ']') part.remove_suffix(1);
-    const bool index = !part.empty() && std::all_of(part.begin(), part.end(),
-                                                    [](char c) { return c >= '0' && c <= '9'; });
-    out = index ? fmt::format("{}[{}]", out, part) : JoinKey(out, part);
-    start = end + 1;
-  }
-  return out;
 }
 
 // Labels and names end up in output folder names, so they are kept to a portable set.

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "rotorlab/core/fnv1a.h"
+#include "rotorlab/core/override_key.h"
 
 namespace rotorlab {
 namespace {
@@ -87,27 +88,9 @@ ExperimentPlan Frame(const ExperimentPlan& plan) {
 
 // ------------------------------------------------------------------ grid
 
-std::string CanonicalKey(std::string_view key) {
-  std::string out;
-  std::size_t start = 0;
-  while (start <= key.size()) {
-    std::size_t end = key.find_first_of(".[", start);
-    if (end == std::string_view::npos) end = key.size();
-    std::string_view part = key.substr(start, end - start);
-    if (!part.empty() && part.back() == ']') part.remove_suffix(1);
-    if (IsDigits(part)) {
-      out += fmt::format("[{}]", part);
-    } else {
-      out += out.empty() ? std::string(part) : fmt::format(".{}", part);
-    }
-    start = end + 1;
-  }
-  return out;
-}
-
 bool KeysOverlap(std::string_view a, std::string_view b) {
-  const std::string ca = CanonicalKey(a);
-  const std::string cb = CanonicalKey(b);
+  const std::string ca = CanonicalOverrideKey(a);
+  const std::string cb = CanonicalOverrideKey(b);
   return IsUnder(ca, cb) || IsUnder(cb, ca);
 }
 
@@ -128,11 +111,11 @@ std::vector<GridAxis> ParseGrid(std::span<const std::string> expressions) {
                       "dotted.key=v1,v2,...)",
                       key));
     }
-    if (CanonicalKey(key) == "seed") {
+    if (CanonicalOverrideKey(key) == "seed") {
       Bad("seed: the seeds come from --seeds; grid another key");
     }
     for (const GridAxis& other : grid) {
-      if (CanonicalKey(other.key) == CanonicalKey(key)) {
+      if (CanonicalOverrideKey(other.key) == CanonicalOverrideKey(key)) {
         Bad(fmt::format("{}: given twice; list every value in one --grid {}=v1,v2,...", key, key));
       }
       if (KeysOverlap(other.key, key)) {

@@ -36,9 +36,6 @@ struct GridAxis {
 // A grid this large is a typo, not a sweep (the experiment reader caps seeds the same way).
 inline constexpr std::size_t kMaxGridPoints = 100000;
 
-// "a.0.b" and "a[0].b" -> "a[0].b": the form the scenario reader names keys in.
-std::string CanonicalKey(std::string_view key);
-
 // True when one key is the other or lies inside it ("disturbances" and "disturbances[0].x").
 bool KeysOverlap(std::string_view a, std::string_view b);
 

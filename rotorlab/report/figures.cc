@@ -69,6 +69,14 @@ std::string Num(double x) {
   return fmt::format("{}", x);
 }
 
+// The caption's sentence for a tracking run's fitted axis (none for a step scenario, whose axes
+// show the whole run).
+std::string TakeOffNote(bool step, std::string_view axis) {
+  if (step) return "";
+  return fmt::format(" {} fits t ≥ {} s: the take-off from the origin leaves the frame.", axis,
+                     Num(kFitAfterTakeOffS));
+}
+
 std::string SeedText(std::uint64_t seed) {
   return fmt::format("seed {}", seed);
 }
@@ -496,10 +504,7 @@ class Planner {
         "disturbance onset, the grey dashed one the deviation threshold of {} m (docs/metrics.md "
         "M8). The curves are samples of the run's trace ({}).{}",
         Num(MetricOptions{}.deviation_threshold_m), TraceRate(*groups.front()->trace),
-        step ? ""
-             : fmt::format(" The error axis fits t ≥ {} s: the take-off from the origin "
-                           "leaves the frame.",
-                           Num(kFitAfterTakeOffS)));
+        TakeOffNote(step, "The error axis"));
     f.sources = Sources(groups);
     f.height_px = 1000;
     DataFile data;
@@ -584,10 +589,7 @@ class Planner {
         "run ({}); the dotted line marks the disturbance onset, the grey dashed one the deviation "
         "threshold of {} m.{}",
         st.name, TraceRate(*groups.front()->trace), Num(MetricOptions{}.deviation_threshold_m),
-        step ? ""
-             : fmt::format(" The axis fits t ≥ {} s: the take-off from the origin leaves "
-                           "the frame.",
-                           Num(kFitAfterTakeOffS)));
+        TakeOffNote(step, "The axis"));
     f.sources = Sources(groups);
     f.height_px = 560;
     DataFile data;

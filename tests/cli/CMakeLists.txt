@@ -21,7 +21,8 @@ add_dependencies(test_cli_sweep rotorlab)
 # `rotorlab report` / `run --report` (issue 6): figures, their data, report.html in headless
 # Chromium. zlib (zlib1g-dev, scripts/setup) lets the test decode the PNGs' pixels.
 find_package(ZLIB REQUIRED)
-rotorlab_add_test(test_cli_report SOURCES report_cli_test.cc DEPS core LABELS integration)
+rotorlab_add_test(test_cli_report SOURCES report_cli_test.cc DEPS core LIBS rotorlab_test_figure_data
+                  LABELS integration)
 target_compile_definitions(test_cli_report PRIVATE ROTORLAB_CLI="$<TARGET_FILE:rotorlab>")
 if(ZLIB_FOUND)
   target_compile_definitions(test_cli_report PRIVATE ROTORLAB_HAVE_ZLIB)

@@ -27,6 +27,16 @@ inline std::string ReadFile(const fs::path& p) {
   return ss.str();
 }
 
+// Regular files called `name` anywhere under `dir` (0 when `dir` does not exist).
+inline int CountFiles(const fs::path& dir, const std::string& name) {
+  if (!fs::exists(dir)) return 0;
+  int n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file() && e.path().filename() == name) ++n;
+  }
+  return n;
+}
+
 inline int Lines(const std::string& s) {
   int n = 0;
   for (char c : s) n += (c == '\n');
@@ -45,10 +55,14 @@ class CliTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   // `args` after the program name, as a shell would split them; stdin is /dev/null.
-  Result Run(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = std::string(ROTORLAB_CLI) + " " + args + " >" + out.string() + " 2>" +
-                            err.string() + " </dev/null";
+  Result Run(const std::string& args) { return RunShell(std::string(ROTORLAB_CLI) + " " + args); }
+
+  // A whole shell command line (a wrapper such as mpirun in front of the CLI, say), its output
+  // kept in `name`-stdout.txt and `name`-stderr.txt; stdin is /dev/null.
+  Result RunShell(const std::string& command, const std::string& name = "") {
+    const std::string prefix = name.empty() ? "" : name + "-";
+    const fs::path out = dir_ / (prefix + "stdout.txt"), err = dir_ / (prefix + "stderr.txt");
+    const std::string cmd = command + " >" + out.string() + " 2>" + err.string() + " </dev/null";
     const int status = std::system(cmd.c_str());
     Result r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -24,18 +24,10 @@ extern char** environ;
 
 namespace {
 
+using rotorlab::cli_test::CountFiles;
 using rotorlab::cli_test::Lines;
 using rotorlab::cli_test::ReadFile;
 using rotorlab::cli_test::Result;
-
-int CountFiles(const fs::path& dir, const std::string& name) {
-  if (!fs::exists(dir)) return 0;
-  int n = 0;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (e.is_regular_file() && e.path().filename() == name) ++n;
-  }
-  return n;
-}
 
 class ExperimentCli : public rotorlab::cli_test::CliTest {
  protected:

@@ -27,6 +27,7 @@
 #endif
 
 #include "cli_runner.h"
+#include "figure_data.h"
 
 namespace {
 
@@ -38,16 +39,8 @@ using rotorlab::cli_test::Result;
 
 // ---------------------------------------------------------------- CSV and data files
 
-std::vector<std::string> Fields(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back(line.substr(start, comma - start));
-    if (comma == std::string::npos) return out;
-    start = comma + 1;
-  }
-}
+using rotorlab::test_support::CommaFields;
+using rotorlab::test_support::DataBlock;
 
 struct Table {
   std::vector<std::string> header;
@@ -68,40 +61,16 @@ Table ReadCsv(const fs::path& path) {
   std::string line;
   while (std::getline(ss, line)) {
     if (t.header.empty()) {
-      t.header = Fields(line);
+      t.header = CommaFields(line);
     } else {
-      t.rows.push_back(Fields(line));
+      t.rows.push_back(CommaFields(line));
     }
   }
   return t;
 }
 
-struct DataBlock {
-  std::string source;
-  std::vector<std::string> columns;
-  std::vector<std::vector<std::string>> rows;
-};
-
 std::vector<DataBlock> ReadDat(const fs::path& path) {
-  std::vector<DataBlock> blocks;
-  std::stringstream ss(ReadFile(path));
-  std::string line;
-  int blank = 2;
-  while (std::getline(ss, line)) {
-    if (line.empty()) {
-      ++blank;
-      continue;
-    }
-    if (blank >= 2 && line.starts_with("# ")) {
-      blocks.push_back({line.substr(2), {}, {}});
-      if (std::getline(ss, line) && line.starts_with("# "))
-        blocks.back().columns = Fields(line.substr(2));
-    } else if (!blocks.empty()) {
-      blocks.back().rows.push_back(Fields(line));
-    }
-    blank = 0;
-  }
-  return blocks;
+  return rotorlab::test_support::ParseDataBlocks(ReadFile(path));
 }
 
 // ---------------------------------------------------------------- PNG

@@ -15,21 +15,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using rotorlab::cli_test::CountFiles;
 using rotorlab::cli_test::Lines;
 using rotorlab::cli_test::ReadFile;
 using rotorlab::cli_test::Result;
 
 constexpr const char* kGrid =
     " --grid disturbances.0.start_s=2,5 --grid estimation.observer.position_bandwidth_radps=4,8";
-
-int CountFiles(const fs::path& dir, const std::string& name) {
-  if (!fs::exists(dir)) return 0;
-  int n = 0;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (e.is_regular_file() && e.path().filename() == name) ++n;
-  }
-  return n;
-}
 
 class SweepCli : public rotorlab::cli_test::CliTest {
  protected:
@@ -52,18 +44,11 @@ class SweepCli : public rotorlab::cli_test::CliTest {
   // The same under `mpirun -np 2 ... --mpi`, limited in time so a hang fails instead of blocking.
   // --allow-run-as-root: containers run tests as root; --oversubscribe: 2 ranks on fewer cores.
   Result MpiSweep(const std::string& name, const std::string& extra = "") {
-    const fs::path out = dir_ / "mpi-stdout.txt", err = dir_ / "mpi-stderr.txt";
-    const std::string cmd = std::string("timeout 120 ") + ROTORLAB_MPIEXEC +
-                            " --allow-run-as-root --oversubscribe -np 2 " + ROTORLAB_CLI +
-                            " sweep " + Experiment().string() + " --seeds 3" + kGrid +
-                            " --quiet --mpi --out " + (dir_ / name).string() + " " + extra + " >" +
-                            out.string() + " 2>" + err.string() + " </dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = ReadFile(out);
-    r.err = ReadFile(err);
-    return r;
+    return RunShell(std::string("timeout 120 ") + ROTORLAB_MPIEXEC +
+                        " --allow-run-as-root --oversubscribe -np 2 " + ROTORLAB_CLI + " sweep " +
+                        Experiment().string() + " --seeds 3" + kGrid + " --quiet --mpi --out " +
+                        (dir_ / name).string() + " " + extra,
+                    "mpi");
   }
 
   std::string Csv(const std::string& name) { return ReadFile(dir_ / name / "metrics.csv"); }

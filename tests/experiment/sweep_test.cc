@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "rotorlab/core/override_key.h"
 #include "rotorlab/metrics/run_metrics.h"
 
 namespace rotorlab {
@@ -100,11 +101,11 @@ TEST(ParseGrid, RefusesAHugeGrid) {
             "b: the grid would have more than 100000 points");
 }
 
-TEST(CanonicalKey, IndexSpellingsAgree) {
-  EXPECT_EQ(CanonicalKey("disturbances.0.start_s"), "disturbances[0].start_s");
-  EXPECT_EQ(CanonicalKey("disturbances[0].start_s"), "disturbances[0].start_s");
-  EXPECT_EQ(CanonicalKey("a.b.c"), "a.b.c");
-  EXPECT_EQ(CanonicalKey("x[2][1]"), "x[2][1]");
+TEST(CanonicalOverrideKey, IndexSpellingsAgree) {
+  EXPECT_EQ(CanonicalOverrideKey("disturbances.0.start_s"), "disturbances[0].start_s");
+  EXPECT_EQ(CanonicalOverrideKey("disturbances[0].start_s"), "disturbances[0].start_s");
+  EXPECT_EQ(CanonicalOverrideKey("a.b.c"), "a.b.c");
+  EXPECT_EQ(CanonicalOverrideKey("x[2][1]"), "x[2][1]");
   EXPECT_TRUE(KeysOverlap("controller", "controller.x.k"));
   EXPECT_TRUE(KeysOverlap("disturbances.0", "disturbances[0].mean_mps2"));
   EXPECT_TRUE(KeysOverlap("horizon_s", "horizon_s"));

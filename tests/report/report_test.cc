@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "figure_data.h"
 #include "rotorlab/control/sliding_mode_params.h"
 #include "rotorlab/core/sim_log.h"
 #include "rotorlab/io/trace_writer.h"
@@ -140,44 +141,10 @@ const Figure* Find(const FigurePlan& plan, const std::string& id) {
   return nullptr;
 }
 
-// The blocks of a figure data file: its '#' header comments, then rows of fields.
-struct DataBlock {
-  std::string source;                // first comment
-  std::vector<std::string> columns;  // second comment
-  std::vector<std::vector<std::string>> rows;
-};
-
-std::vector<std::string> Fields(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back(line.substr(start, comma - start));
-    if (comma == std::string::npos) return out;
-    start = comma + 1;
-  }
-}
+using test_support::DataBlock;
 
 std::vector<DataBlock> Blocks(const std::string& data) {
-  std::vector<DataBlock> blocks;
-  std::stringstream ss(data);
-  std::string line;
-  int blank = 2;
-  while (std::getline(ss, line)) {
-    if (line.empty()) {
-      ++blank;
-      continue;
-    }
-    if (blank >= 2 && line.starts_with("# ")) {
-      blocks.push_back({line.substr(2), {}, {}});
-      std::getline(ss, line);
-      blocks.back().columns = Fields(line.substr(2));
-    } else {
-      blocks.back().rows.push_back(Fields(line));
-    }
-    blank = 0;
-  }
-  return blocks;
+  return test_support::ParseDataBlocks(data);
 }
 
 // ---------------------------------------------------------------- CSV
