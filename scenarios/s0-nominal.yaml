@@ -16,3 +16,5 @@ trajectory:
   climb_rate_mps: 0.1
 disturbances: []
 controller: {name: dlsdf}
+# Score tracking from 10 s on: the path starts 2.24 m from the launch point (docs/metrics.md).
+metrics: {tracking_start_s: 10}

@@ -15,3 +15,5 @@ disturbances:
     hold_s: 0.1
     filter_tau_s: 0.3
 controller: {name: dlsdf}
+# Score tracking from 10 s on: the path starts 2.24 m from the launch point (docs/metrics.md).
+metrics: {tracking_start_s: 10}

@@ -13,3 +13,5 @@ disturbances:
     mean_mps2: [1.5, -1.5, -2.0]
     sigma_mps2: 1.0
 controller: {name: dlsdf}
+# Score tracking from 10 s on: the path starts 2.24 m from the launch point (docs/metrics.md).
+metrics: {tracking_start_s: 10}

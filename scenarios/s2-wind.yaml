@@ -18,3 +18,5 @@ disturbances:
     gust_duration_s: 3
     turbulence: none
 controller: {name: dlsdf}
+# Score tracking from 10 s on: the path starts 2.24 m from the launch point (docs/metrics.md).
+metrics: {tracking_start_s: 10}

@@ -13,3 +13,5 @@ disturbances:
     start_s: 40
     release_s: null          # never released
 controller: {name: dlsdf}
+# Score tracking from 10 s on: the path starts 2.24 m from the launch point (docs/metrics.md).
+metrics: {tracking_start_s: 10}

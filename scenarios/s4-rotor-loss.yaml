@@ -12,3 +12,5 @@ disturbances:
     effectiveness: 0.8
     start_s: 50
 controller: {name: dlsdf}
+# Score tracking from 10 s on: the path starts 2.24 m from the launch point (docs/metrics.md).
+metrics: {tracking_start_s: 10}

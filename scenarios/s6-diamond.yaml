@@ -9,3 +9,5 @@ trajectory: {type: diamond, half_diagonal_m: 2, height_m: 1, edge_time_s: 5}
 disturbances:
   - {type: paper_random, start_s: 25, mean_mps2: [0.5, -0.4, -0.6], sigma_mps2: 0.4}
 controller: {name: dlsdf}
+# Score tracking from 10 s on: the path starts 2.24 m from the launch point (docs/metrics.md).
+metrics: {tracking_start_s: 10}

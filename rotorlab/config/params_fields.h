@@ -388,6 +388,11 @@ void VisitFields(V& v, EstimationParams& p) {
   v("observer", p.observer);
 }
 
+template <class V>
+void VisitFields(V& v, ScenarioMetricParams& p) {
+  v("tracking_start_s", p.tracking_start_s);
+}
+
 // ---- the whole file, in the order DumpScenarioYaml writes it ----
 template <class V>
 void VisitFields(V& v, ScenarioParams& p) {
@@ -405,6 +410,7 @@ void VisitFields(V& v, ScenarioParams& p) {
   v("sensors", p.sensors);
   v("estimation", p.estimation);
   v("paper_mode", p.paper_mode);
+  v("metrics", p.metrics);
 }
 
 // Collects the keys of a struct, for "valid keys" messages.

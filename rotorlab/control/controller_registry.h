@@ -13,8 +13,8 @@
 namespace rotorlab {
 
 struct ControllerEntry {
-  std::string_view name;          // as written in scenario files and on the command line
-  std::string_view description;   // one line
+  std::string_view name;         // as written in scenario files and on the command line
+  std::string_view description;  // one line
   ControllerParams defaults;
 };
 

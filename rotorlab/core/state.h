@@ -17,15 +17,35 @@ inline constexpr int kBodyRate = 9;     // w_B = (p, q, r) [rad/s]
 inline constexpr int kRotorSpeed = 12;  // Omega_1..4 [rad/s, Table 3 units]
 }  // namespace state_index
 
-inline auto Position(StateVector& x) { return x.segment<3>(state_index::kPosition); }
-inline auto Position(const StateVector& x) { return x.segment<3>(state_index::kPosition); }
-inline auto Velocity(StateVector& x) { return x.segment<3>(state_index::kVelocity); }
-inline auto Velocity(const StateVector& x) { return x.segment<3>(state_index::kVelocity); }
-inline auto Euler(StateVector& x) { return x.segment<3>(state_index::kEuler); }
-inline auto Euler(const StateVector& x) { return x.segment<3>(state_index::kEuler); }
-inline auto BodyRate(StateVector& x) { return x.segment<3>(state_index::kBodyRate); }
-inline auto BodyRate(const StateVector& x) { return x.segment<3>(state_index::kBodyRate); }
-inline auto RotorSpeed(StateVector& x) { return x.segment<4>(state_index::kRotorSpeed); }
-inline auto RotorSpeed(const StateVector& x) { return x.segment<4>(state_index::kRotorSpeed); }
+inline auto Position(StateVector& x) {
+  return x.segment<3>(state_index::kPosition);
+}
+inline auto Position(const StateVector& x) {
+  return x.segment<3>(state_index::kPosition);
+}
+inline auto Velocity(StateVector& x) {
+  return x.segment<3>(state_index::kVelocity);
+}
+inline auto Velocity(const StateVector& x) {
+  return x.segment<3>(state_index::kVelocity);
+}
+inline auto Euler(StateVector& x) {
+  return x.segment<3>(state_index::kEuler);
+}
+inline auto Euler(const StateVector& x) {
+  return x.segment<3>(state_index::kEuler);
+}
+inline auto BodyRate(StateVector& x) {
+  return x.segment<3>(state_index::kBodyRate);
+}
+inline auto BodyRate(const StateVector& x) {
+  return x.segment<3>(state_index::kBodyRate);
+}
+inline auto RotorSpeed(StateVector& x) {
+  return x.segment<4>(state_index::kRotorSpeed);
+}
+inline auto RotorSpeed(const StateVector& x) {
+  return x.segment<4>(state_index::kRotorSpeed);
+}
 
 }  // namespace rotorlab

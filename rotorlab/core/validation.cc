@@ -1,9 +1,9 @@
 #include "rotorlab/core/validation.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
-
-#include <fmt/format.h>
 
 namespace rotorlab {
 
@@ -18,7 +18,8 @@ std::string FormatInterval(Interval range) {
                      FormatNumber(range.hi), range.hi_open ? ')' : ']');
 }
 
-void AppendWithPrefix(ValidationIssues& out, std::string_view prefix, const ValidationIssues& inner) {
+void AppendWithPrefix(ValidationIssues& out, std::string_view prefix,
+                      const ValidationIssues& inner) {
   for (const auto& issue : inner) {
     out.push_back({prefix.empty() ? issue.key : fmt::format("{}.{}", prefix, issue.key),
                    issue.value, issue.reason});
@@ -40,8 +41,8 @@ bool CheckInterval(ValidationIssues& out, std::string_view key, double value, In
   const bool lo_ok = range.lo_open ? value > range.lo : value >= range.lo;
   const bool hi_ok = range.hi_open ? value < range.hi : value <= range.hi;
   if (lo_ok && hi_ok) return true;
-  out.push_back({std::string(key), FormatNumber(value),
-                 fmt::format("must be in {}", FormatInterval(range))});
+  out.push_back(
+      {std::string(key), FormatNumber(value), fmt::format("must be in {}", FormatInterval(range))});
   return false;
 }
 

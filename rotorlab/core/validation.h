@@ -1,7 +1,8 @@
 #pragma once
-// Parameter validation shared by every *Params::Validate(). A problem names the key (dotted, relative
-// to the params struct; the config layer prefixes the section), the offending value and the reason,
-// including the valid range where there is one. Validation never throws: it returns a list.
+// Parameter validation shared by every *Params::Validate(). A problem names the key (dotted,
+// relative to the params struct; the config layer prefixes the section), the offending value and
+// the reason, including the valid range where there is one. Validation never throws: it returns a
+// list.
 
 #include <string>
 #include <string_view>
@@ -20,7 +21,8 @@ struct ValidationIssue {
 using ValidationIssues = std::vector<ValidationIssue>;
 
 // Prefix every key in `inner` with `prefix` + "." and append to `out`.
-void AppendWithPrefix(ValidationIssues& out, std::string_view prefix, const ValidationIssues& inner);
+void AppendWithPrefix(ValidationIssues& out, std::string_view prefix,
+                      const ValidationIssues& inner);
 
 // Formats one issue as "key = value: reason".
 std::string FormatIssue(const ValidationIssue& issue);

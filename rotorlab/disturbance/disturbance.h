@@ -1,8 +1,8 @@
 #pragma once
 // Disturbance models (spec §13). Each source adds its effect over one physics step to an
-// ExternalEffects; random sources draw from their own stream, derived from the scenario seed and the
-// source's position in the scenario, so the same scenario and seed give the same realisation whatever
-// the controller. Adding a source: docs/extending-disturbance.md.
+// ExternalEffects; random sources draw from their own stream, derived from the scenario seed and
+// the source's position in the scenario, so the same scenario and seed give the same realisation
+// whatever the controller. Adding a source: docs/extending-disturbance.md.
 
 #include <cstdint>
 #include <memory>

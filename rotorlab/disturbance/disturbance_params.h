@@ -30,19 +30,20 @@ PaperRandomParams PaperRandomYaw();     // D1 plus mu_psi = 0.2 rad/s^2
 
 enum class TurbulenceModel { kNone, kDryden };
 
-// D2 wind: F_w = C_w (v_w - v), C_w = diag(drag_coeff). v_w = mean from start_s, plus a 1-cosine gust
-// v_g = (A/2)(1 - cos(2 pi (t - t_g)/T_g)) along gust_direction for t in [t_g, t_g + T_g], plus
-// optional Dryden turbulence (MIL-F-8785C low-altitude form, shaping filters driven by white noise).
+// D2 wind: F_w = C_w (v_w - v), C_w = diag(drag_coeff). v_w = mean from start_s, plus a 1-cosine
+// gust v_g = (A/2)(1 - cos(2 pi (t - t_g)/T_g)) along gust_direction for t in [t_g, t_g + T_g],
+// plus optional Dryden turbulence (MIL-F-8785C low-altitude form, shaping filters driven by white
+// noise).
 struct WindParams {
   double start_s = 25.0;
   Vec3 mean_wind_mps{3.0, 0.0, 0.0};
   Vec3 drag_coeff_Nspm{0.25, 0.25, 0.35};
   double gust_amplitude_mps = 4.0;
-  Vec3 gust_direction{0.0, 1.0, 0.0};   // normalised on use
+  Vec3 gust_direction{0.0, 1.0, 0.0};  // normalised on use
   double gust_start_s = 40.0;
   double gust_duration_s = 3.0;
   TurbulenceModel turbulence = TurbulenceModel::kNone;
-  double turbulence_w20_mps = 7.7;      // wind speed at 6 m (20 ft): 15 kt = "light" in MIL-F-8785C
+  double turbulence_w20_mps = 7.7;  // wind speed at 6 m (20 ft): 15 kt = "light" in MIL-F-8785C
   ValidationIssues Validate() const;
 };
 
@@ -51,8 +52,8 @@ struct WindParams {
 struct StepForceParams {
   double start_s = 25.0;
   std::optional<double> end_s;
-  Vec3 force_N{0.0, 0.0, 0.0};     // world frame
-  Vec3 torque_Nm{0.0, 0.0, 0.0};   // body frame
+  Vec3 force_N{0.0, 0.0, 0.0};    // world frame
+  Vec3 torque_Nm{0.0, 0.0, 0.0};  // body frame
   ValidationIssues Validate() const;
 };
 
@@ -91,7 +92,7 @@ struct GpsOutageParams {
 };
 struct AccelBiasStepParams {
   double start_s = 50.0;
-  Vec3 bias_mps2{0.2, 0.0, 0.0};   // body frame
+  Vec3 bias_mps2{0.2, 0.0, 0.0};  // body frame
   ValidationIssues Validate() const;
 };
 

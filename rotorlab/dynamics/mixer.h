@@ -12,10 +12,10 @@
 namespace rotorlab {
 
 struct MixerOutput {
-  Vec4 rotor_speed_cmd = Vec4::Zero();   // Omega_cmd,i [rad/s] after clipping
-  Vec4 rotor_thrust_N = Vec4::Zero();    // K_t Omega_cmd,i^2 after clipping
-  Command achieved;                      // M * w_clipped, the command the rotors can deliver
-  bool saturated = false;                // at least one rotor was clipped
+  Vec4 rotor_speed_cmd = Vec4::Zero();  // Omega_cmd,i [rad/s] after clipping
+  Vec4 rotor_thrust_N = Vec4::Zero();   // K_t Omega_cmd,i^2 after clipping
+  Command achieved;                     // M * w_clipped, the command the rotors can deliver
+  bool saturated = false;               // at least one rotor was clipped
 };
 
 class Mixer {

@@ -56,7 +56,9 @@ ValidationIssues QuadrotorParams::Validate() const {
   return out;
 }
 
-QuadrotorParams PaperAirframe() { return QuadrotorParams{}; }
+QuadrotorParams PaperAirframe() {
+  return QuadrotorParams{};
+}
 
 QuadrotorParams RealisticAirframe() {
   QuadrotorParams p;

@@ -56,6 +56,7 @@ RunMetricContext MakeRunMetricContext(const ScenarioParams& s) {
   // The DO delay is defined for a single step disturbance only.
   if (s.disturbances.size() == 1) c.observer_delay_channel = StepChannelOf(s.disturbances[0]);
   c.settling_measurable = s.sensors.noise_free;
+  c.tracking_start_s = s.metrics.tracking_start_s;
   c.airframe = AirframeConstants{s.airframe.mass_kg, s.airframe.gravity_mps2,
                                  s.airframe.thrust_coeff, s.airframe.drag_coeff};
   return c;

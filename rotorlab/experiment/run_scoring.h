@@ -13,6 +13,7 @@
 //   airframe (M3)    the true airframe (the energy the real rotors spend)
 //   settling         measurable only when the sensors are noise-free (spec §14 M5; S7 is the
 //                    noise-free transient scenario)
+//   tracking phase   metrics.tracking_start_s (the *_tracking metrics; the whole run when unset)
 
 #include <optional>
 #include <vector>

@@ -109,6 +109,13 @@ constexpr std::array kDirections = {
     // Extras
     MetricDirection{"saturation_fraction", Direction::kLower},
     MetricDirection{"max_tilt_rad", Direction::kLower},
+    // Tracking phase
+    MetricDirection{"ise_pos_tracking", Direction::kLower},
+    MetricDirection{"rmse_pos_tracking_m", Direction::kLower},
+    MetricDirection{"max_error_tracking_m", Direction::kLower},
+    MetricDirection{"chattering_tracking_pct", Direction::kLower},
+    MetricDirection{"control_energy_tracking_J", Direction::kLower},
+    MetricDirection{"control_energy_excess_tracking_pct", Direction::kLower},
 };
 
 // The record's value of table row `row`; records follow table order (runner.h), so the direct

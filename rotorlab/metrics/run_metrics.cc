@@ -100,6 +100,14 @@ constexpr std::array kTable = {
     // Extras
     MetricInfo{"saturation_fraction", "1", "fraction of log rows with a clipped rotor"},
     MetricInfo{"max_tilt_rad", "rad", "max acos(cos phi cos theta)"},
+    // The tracking phase [metrics.tracking_start_s, T] (the whole run when unset)
+    MetricInfo{"ise_pos_tracking", "m^2*s", "ISE_pos over the tracking phase"},
+    MetricInfo{"rmse_pos_tracking_m", "m", "RMS of norm(e_p) over the tracking phase"},
+    MetricInfo{"max_error_tracking_m", "m", "max norm(e_p) over the tracking phase"},
+    MetricInfo{"chattering_tracking_pct", "%", "chattering_pct over the tracking phase"},
+    MetricInfo{"control_energy_tracking_J", "J", "control_energy_J over the tracking phase"},
+    MetricInfo{"control_energy_excess_tracking_pct", "%",
+               "control_energy_excess_pct over the tracking phase"},
 };
 
 class MetricSink {
@@ -261,6 +269,24 @@ void AddEstimation(const SimLog& log, const RunMetricContext& context, const Met
   for (const auto& [channel, name] : kChannels) sink.Set(name, ComputeObserverRms(log, channel));
 }
 
+// The time-integrated and extreme metrics again over the tracking phase (docs/metrics.md).
+void AddTrackingPhase(const SimLog& log, const RunMetricContext& context,
+                      const MetricOptions& options, MetricSink& sink) {
+  TimeWindow phase;
+  if (context.tracking_start_s) phase.begin_s = *context.tracking_start_s;
+  const auto norm = ComputeErrorStats(log, ErrorSignal::kPositionNorm, phase);
+  sink.Set("ise_pos_tracking", Map(norm, [](const ErrorStats& v) { return v.ise; }));
+  sink.Set("rmse_pos_tracking_m", Map(norm, [](const ErrorStats& v) { return v.rmse; }));
+  sink.Set("max_error_tracking_m", Map(norm, [](const ErrorStats& v) { return v.max_abs; }));
+  sink.Set("chattering_tracking_pct", ComputeChattering(log, options, phase));
+  if (context.airframe && context.airframe->Validate().empty()) {
+    const auto energy = ComputeControlEnergy(log, *context.airframe, phase);
+    sink.Set("control_energy_tracking_J",
+             Map(energy, [](const ControlEnergy& e) { return e.energy_J; }));
+    sink.Set("control_energy_excess_tracking_pct", energy ? energy->excess_pct : std::nullopt);
+  }
+}
+
 void AddDeviation(const SimLog& log, const MetricOptions& options, MetricSink& sink) {
   const auto intervals = DetectDeviations(log, options);
   if (!intervals) return;
@@ -296,6 +322,7 @@ std::vector<NamedMetric> ComputeRunMetrics(const SimLog& log, const RunMetricCon
   AddSteadyStateAndTransient(log, context, options, sink);
   AddEstimation(log, context, options, sink);
   AddDeviation(log, options, sink);
+  AddTrackingPhase(log, context, options, sink);
   return sink.Release();
 }
 

@@ -48,6 +48,9 @@ struct RunMetricContext {
   // 5-cm floor within 3x the estimator's error would only say the noise happened to stay small:
   // settling_time_s is then undefined ("never settles").
   bool settling_measurable = true;
+  // Start of the tracking phase [tracking_start_s, T] of the *_tracking metrics; unset: the whole
+  // log (docs/metrics.md "Tracking phase").
+  std::optional<double> tracking_start_s;
 };
 
 // Throws std::invalid_argument when options.Validate() reports a problem.

@@ -132,6 +132,12 @@ std::string_view ObserverChoiceName(ObserverChoice choice) {
   return "unknown";
 }
 
+ValidationIssues ScenarioMetricParams::Validate() const {
+  ValidationIssues out;
+  if (tracking_start_s) CheckNonNegative(out, "tracking_start_s", *tracking_start_s);
+  return out;
+}
+
 ValidationIssues ScenarioParams::Validate() const {
   ValidationIssues out;
   if (name.empty()) out.push_back({"name", "\"\"", "must not be empty"});
@@ -146,6 +152,7 @@ ValidationIssues ScenarioParams::Validate() const {
   AppendWithPrefix(out, "controller", ValidateController(controller));
   AppendWithPrefix(out, "sensors", sensors.Validate());
   AppendWithPrefix(out, "estimation", estimation.Validate());
+  AppendWithPrefix(out, "metrics", metrics.Validate());
   if (!out.empty()) return out;
 
   // Conditions that join sections.

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -85,6 +86,16 @@ struct EstimationParams {
   ValidationIssues Validate() const;
 };
 
+// How the run is scored (docs/metrics.md "Tracking phase"). The time-integrated and extreme metrics
+// are also evaluated over the tracking phase [tracking_start_s, T]: a scenario that starts off its
+// path (the helix starts 2.24 m from the origin) sets it past the take-off, so the *_tracking
+// metrics describe how the controller tracks, not how it gets to the path. Unset: the tracking
+// phase is the whole run (the *_tracking values equal the full-run ones).
+struct ScenarioMetricParams {
+  std::optional<double> tracking_start_s;
+  ValidationIssues Validate() const;
+};
+
 struct ScenarioParams {
   std::string name = "default";
   std::string description;
@@ -102,6 +113,7 @@ struct ScenarioParams {
   // Spec §15.2 "paper mode": every controller except dlsdf runs on the true state with no motor
   // lag (and the observer its preset gives it); dlsdf keeps the scenario's sensing and lag.
   bool paper_mode = false;
+  ScenarioMetricParams metrics;
 
   // Every problem in every section, with keys prefixed by section ("airframe.mass_kg",
   // "trajectory.radius_m", "disturbances[1].start_s", "controller.position_kp[0]").

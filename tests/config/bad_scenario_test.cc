@@ -43,7 +43,8 @@ const std::vector<BadCase>& Cases() {
        "unknown disturbance type 'hurricane'; valid types: paper_random, paper_random_strong, "
        "paper_random_yaw, wind, step_force, payload, rotor_loss, parameter_mismatch, gps_outage, "
        "accel_bias_step"},
-      {"unknown_controller", 3, "controller.name", "unknown controller 'smcx'; valid names: smc, fsmc, dlsdf"},
+      {"unknown_controller", 3, "controller.name",
+       "unknown controller 'smcx'; valid names: smc, fsmc, dlsdf"},
       {"unknown_airframe_preset", 2, "airframe",
        "unknown airframe preset 'heavy'; valid presets: paper, realistic"},
       {"vector_wrong_length", 3, "trajectory.center_m",

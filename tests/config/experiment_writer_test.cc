@@ -203,7 +203,8 @@ TEST(MetricsCsv, HeaderIsTheFixedColumnsThenEveryMetricInTableOrder) {
                       "ise_x,ise_y,ise_z,ise_psi,ise_pos,",
                       0),
             0u);
-  EXPECT_NE(csv.find(",saturation_fraction,max_tilt_rad\n"), std::string::npos);
+  EXPECT_NE(csv.find(",saturation_fraction,max_tilt_rad,ise_pos_tracking,"), std::string::npos);
+  EXPECT_NE(csv.find(",control_energy_excess_tracking_pct\n"), std::string::npos);
 }
 
 TEST(MetricsCsv, RowsInIndexOrderWithShortestNumbersAndEmptyUndefined) {

@@ -1,7 +1,8 @@
 // The contract every registered controller must meet (architecture.md, habit 2). It runs over the
 // whole registry, so a new controller is covered the moment it is registered.
-#include <cmath>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/core/rotation.h"

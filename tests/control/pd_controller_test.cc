@@ -1,7 +1,8 @@
 #include "rotorlab/control/pd_controller.h"
 
-#include <cmath>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "rotorlab/core/rotation.h"
 

@@ -1,12 +1,12 @@
 // The dual-loop sliding-mode cascade (spec §5, §6, §7.1, §8, §11.2): names, LQR surfaces, hover,
 // signs and wiring of each channel, d̂ cancellation, rates, Clone/Reset, parameter validation.
 #include "rotorlab/control/sliding_mode_controller.h"
-#include "rotorlab/control/laws/lqr_design.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "rotorlab/control/laws/lqr_design.h"
 #include "rotorlab/core/rotation.h"
 #include "rotorlab/dynamics/quadrotor_params.h"
 
@@ -89,13 +89,12 @@ TEST(LqrSurface, DefaultWeightsGiveTheSpecSlopes) {
   for (const auto& [ch, lambda] : expected) {
     // The default q are rounded to 4-5 digits (§8), so λ matches to ~1e-4 relative.
     EXPECT_NEAR(c.gains(ch).lambda, lambda, 2e-4 * lambda);
-    EXPECT_NEAR(
-        c.gains(ch).lambda,
-        laws::SlidingSlopeFromLqrWeight(
-            c.input_gain(ch), ch <= SlidingChannel::kZ
-                                  ? p.lqr_q_position[static_cast<int>(ch)]
-                                  : p.lqr_q_attitude[static_cast<int>(ch) - 3]),
-        1e-15 * lambda);
+    EXPECT_NEAR(c.gains(ch).lambda,
+                laws::SlidingSlopeFromLqrWeight(c.input_gain(ch),
+                                                ch <= SlidingChannel::kZ
+                                                    ? p.lqr_q_position[static_cast<int>(ch)]
+                                                    : p.lqr_q_attitude[static_cast<int>(ch) - 3]),
+                1e-15 * lambda);
   }
   // The other gains are the params'.
   EXPECT_EQ(c.gains(SlidingChannel::kRoll).rho, p.roll.rho);

@@ -1,7 +1,8 @@
 #include "rotorlab/core/validation.h"
 
-#include <cmath>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace rotorlab {
 namespace {
@@ -43,7 +44,8 @@ TEST(Validation, VectorEntriesAreKeyedByIndex) {
   ValidationIssues out;
   EXPECT_TRUE(CheckEachFinite(out, "v", Vec3(1, 2, 3)));
   EXPECT_FALSE(CheckEachNonNegative(out, "gps_sigma_m", Vec3(0.1, -0.2, 0.3)));
-  EXPECT_FALSE(CheckEachInterval(out, "gain", Vec3(0.0, 5.0, std::nan("")), {0.0, 1.0, true, false}));
+  EXPECT_FALSE(
+      CheckEachInterval(out, "gain", Vec3(0.0, 5.0, std::nan("")), {0.0, 1.0, true, false}));
   ASSERT_EQ(out.size(), 4u);
   EXPECT_EQ(FormatIssue(out[0]), "gps_sigma_m[1] = -0.2: must be in [0, inf)");
   EXPECT_EQ(out[1].key, "gain[0]");

@@ -8,7 +8,6 @@
 #include "allocation_counter.h"
 #include "rotorlab/fuzzy/fuzzy_sliding_surface.h"
 
-
 namespace rotorlab::fuzzy {
 namespace {
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -111,6 +112,45 @@ TEST(ComputeRunMetrics, OneValuePerTableRowMatchingTheDirectFunctions) {
   EXPECT_FALSE(FindMetric(without, "ripple_U1_pct"));
   EXPECT_FALSE(FindMetric(without, "steady_state_error_pct"));
   EXPECT_TRUE(FindMetric(without, "input_square_integral"));
+}
+
+TEST(ComputeRunMetrics, TrackingPhaseMetricsUseTheirWindow) {
+  const SimLog log = HoverRun();
+  RunMetricContext ctx;
+  ctx.airframe = Paper();
+  const MetricOptions opt;
+  // Unset: the tracking phase is the whole log, bit for bit the full-run values.
+  const auto whole = ComputeRunMetrics(log, ctx, opt);
+  EXPECT_EQ(*FindMetric(whole, "ise_pos_tracking"), *FindMetric(whole, "ise_pos"));
+  EXPECT_EQ(*FindMetric(whole, "rmse_pos_tracking_m"), *FindMetric(whole, "rmse_pos_m"));
+  EXPECT_EQ(*FindMetric(whole, "max_error_tracking_m"), *FindMetric(whole, "max_error_m"));
+  EXPECT_EQ(*FindMetric(whole, "chattering_tracking_pct"), *FindMetric(whole, "chattering_pct"));
+  EXPECT_EQ(*FindMetric(whole, "control_energy_tracking_J"),
+            *FindMetric(whole, "control_energy_J"));
+  EXPECT_EQ(*FindMetric(whole, "control_energy_excess_tracking_pct"),
+            *FindMetric(whole, "control_energy_excess_pct"));
+
+  // From 20 s: each value is the direct function on [20, T]; the full-run names keep [0, T].
+  ctx.tracking_start_s = 20.0;
+  const auto phase = ComputeRunMetrics(log, ctx, opt);
+  const TimeWindow w{20.0, std::numeric_limits<double>::infinity()};
+  const auto norm = *ComputeErrorStats(log, ErrorSignal::kPositionNorm, w);
+  EXPECT_EQ(*FindMetric(phase, "ise_pos_tracking"), norm.ise);
+  EXPECT_EQ(*FindMetric(phase, "rmse_pos_tracking_m"), norm.rmse);
+  EXPECT_EQ(*FindMetric(phase, "max_error_tracking_m"), norm.max_abs);
+  EXPECT_EQ(*FindMetric(phase, "chattering_tracking_pct"), *ComputeChattering(log, opt, w));
+  const auto energy = *ComputeControlEnergy(log, Paper(), w);
+  EXPECT_EQ(*FindMetric(phase, "control_energy_tracking_J"), energy.energy_J);
+  EXPECT_EQ(*FindMetric(phase, "control_energy_excess_tracking_pct"), *energy.excess_pct);
+  EXPECT_EQ(*FindMetric(phase, "ise_pos"), *FindMetric(whole, "ise_pos"));
+  EXPECT_LT(*FindMetric(phase, "ise_pos_tracking"), *FindMetric(phase, "ise_pos"));
+
+  // A phase that starts after the log ends is empty: undefined, not an error.
+  ctx.tracking_start_s = 1e4;
+  const auto empty = ComputeRunMetrics(log, ctx, opt);
+  EXPECT_FALSE(FindMetric(empty, "ise_pos_tracking"));
+  EXPECT_FALSE(FindMetric(empty, "chattering_tracking_pct"));
+  EXPECT_TRUE(FindMetric(empty, "ise_pos"));
 }
 
 TEST(ComputeRunMetrics, StepRunWithDisturbanceOnset) {

@@ -10,7 +10,6 @@
 #include "rotorlab/trajectory/trajectory.h"
 #include "trajectory_test_util.h"
 
-
 namespace rotorlab {
 namespace {
 
