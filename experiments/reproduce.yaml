@@ -9,13 +9,59 @@ seeds: {first: 1, count: 10}
 baseline: smc
 
 studies:
-  # Spec §15.2-§15.3: the fair comparison. The three presets C-SMC, C-FSMC, C-DLSDF with the same
-  # sensors, position estimator and motor lag; the narrative to reproduce is "SMC and FSMC deviate
-  # after the disturbance at 25 s, DLSDF-SMC with its disturbance observer does not".
+  # docs/model.md §15.2-§15.3: the paper's comparison as the paper sets it up. The three presets
+  # C-SMC, C-FSMC, C-DLSDF: the same sensors, position estimator and motor lag, but only C-DLSDF
+  # has the disturbance observer (the presets' `estimation.observer.kind: preset`). The narrative
+  # to reproduce is "SMC and FSMC deviate after the disturbance at 25 s, DLSDF-SMC with its
+  # observer does not"; the comparability table under the title shows the observer differs.
   - name: paper-comparison
-    title: "S1: the three presets, same sensors, estimator and motor lag (spec 15.2-15.3)"
+    title: "S1: the paper's three presets (C-SMC and C-FSMC without a disturbance observer, C-DLSDF with the LESO; the same sensors, estimator and motor lag)"
     scenarios: [s1-paper]
     controllers: [smc, fsmc, dlsdf]
+
+  # The comparison on equal terms: the three reaching laws with the same LESO, estimator and motor
+  # model, so that what differs is the reaching law alone.
+  - name: fair-comparison
+    title: "S1: SMC, FSMC and DLSDF-SMC with the same LESO, position estimator and motor model"
+    scenarios: [s1-paper]
+    controllers:
+      - {label: smc-do, controller: smc, set: [estimation.observer.kind=eso]}
+      - {label: fsmc-do, controller: fsmc, set: [estimation.observer.kind=eso]}
+      - dlsdf
+
+  # The comparison with every controller tuned on equal terms: SMC, FSMC, DLSDF-SMC,
+  # super-twisting and PID, each with the same LESO, estimator and motor model, each tuned by the
+  # search of `rotorlab tune` (pigeon-inspired optimisation) with the same objective, budget and
+  # optimizer seed on the training seeds 101-103 (never seeds of this experiment), six position-
+  # loop gains each; then compared on this experiment's seeds, which the search never saw. The
+  # tuned gains are written to DIR/tuned/. Budget: 40 evaluations x 3 seeds x 5 controllers = 600
+  # S1 runs, about a third of `make run` on two cores.
+  - name: tuned-comparison
+    title: "S1: SMC, FSMC, DLSDF-SMC, super-twisting and PID, each with the LESO and each tuned with the same budget and objective, on held-out seeds"
+    scenarios: [s1-paper]
+    controllers:
+      - {label: smc-tuned, controller: smc, set: [estimation.observer.kind=eso]}
+      - {label: fsmc-tuned, controller: fsmc, set: [estimation.observer.kind=eso]}
+      - {label: dlsdf-tuned, controller: dlsdf, set: [estimation.observer.kind=eso]}
+      - {label: stsmc-tuned, controller: stsmc, set: [estimation.observer.kind=eso]}
+      - {label: pid-tuned, controller: pid, set: [estimation.observer.kind=eso]}
+    tuning:
+      objective: "mean(rmse_pos_tracking_m)/0.05 + mean(chattering_tracking_pct)"
+      method: pio
+      budget: 40
+      optimizer_seed: 1
+      seeds: [101, 102, 103]
+      params:
+        smc-tuned: &sliding [controller.x.lambda=0.2:3, controller.y.lambda=0.2:3, controller.z.lambda=0.2:3,
+                             controller.x.k=0.1:3, controller.y.k=0.1:3, controller.z.k=0.1:3]
+        fsmc-tuned: *sliding
+        dlsdf-tuned: *sliding
+        stsmc-tuned: [controller.position_lambda.0=0.2:3, controller.position_lambda.1=0.2:3,
+                      controller.position_lambda.2=0.2:3, controller.position_lipschitz.0=0.1:5,
+                      controller.position_lipschitz.1=0.1:5, controller.position_lipschitz.2=0.1:5]
+        pid-tuned: [controller.position_p.0=0.3:3, controller.position_p.1=0.3:3,
+                    controller.position_p.2=0.3:3, controller.velocity_p.0=0.5:8,
+                    controller.velocity_p.1=0.5:8, controller.velocity_p.2=0.5:8]
 
   # Spec §15.2 "paper mode": one reading of the paper's comparison (Q1), with C-SMC and C-FSMC on
   # the true state and without motor lag. Paper mode leaves dlsdf alone, so its group is the one of
@@ -24,7 +70,9 @@ studies:
     title: "S1 in paper mode: SMC and FSMC on true states without motor lag (spec 15.2, Q1)"
     scenarios: [s1-paper]
     controllers:
+      - smc
       - {label: smc-paper, controller: smc, set: [paper_mode=true]}
+      - fsmc
       - {label: fsmc-paper, controller: fsmc, set: [paper_mode=true]}
       - dlsdf
 
@@ -48,21 +96,90 @@ studies:
     scenarios: [s1-strong, s2-wind, s3-payload, s4-rotor-loss]
     controllers: [smc, fsmc, dlsdf]
 
-  # Spec §15.2 "Ablations: any reaching term x DO on/off x PE/truth x adaptation": which part of
-  # C-DLSDF does the work. dlsdf-no-do and fsmc-do/smc-do separate the reaching law from the LESO;
-  # dlsdf-truth removes the position estimator; dlsdf-adapt turns on the §11.3 adaptation;
-  # dlsdf-accel-do swaps the LESO for the acceleration-based observer (spec §10, Variant B).
+  # docs/model.md §15.2 "Ablations": where DLSDF-SMC's gain comes from, as a full factorial design
+  # reaching law {sign, 7x7, single-dimension} x observer {none, LESO} on S1 (all six cells). The
+  # findings give each factor's main effect and split the gain from C-SMC to C-DLSDF into the
+  # share of the reaching law and the share of the observer (docs/experiment-format.md).
   - name: ablations
-    title: "S1 ablations: observer, reaching law, state source, adaptation (spec 15.2)"
+    title: "S1 ablations: reaching law x disturbance observer, a 3 x 2 factorial design"
+    scenarios: [s1-paper]
+    controllers:
+      - smc
+      - fsmc
+      - {label: dlsdf-no-do, controller: dlsdf, set: [estimation.observer.kind=none]}
+      - smc-do
+      - fsmc-do
+      - dlsdf
+    design:
+      factors:
+        - {name: reaching_law, levels: [sign, 7x7, single-dimension]}
+        - {name: observer, levels: [none, LESO]}
+      cells:
+        smc: [sign, none]
+        fsmc: [7x7, none]
+        dlsdf-no-do: [single-dimension, none]
+        smc-do: [sign, LESO]
+        fsmc-do: [7x7, LESO]
+        dlsdf: [single-dimension, LESO]
+      gain: {from: smc, to: dlsdf}
+
+  # The other parts of C-DLSDF, one at a time: dlsdf-truth removes the position estimator,
+  # dlsdf-adapt turns on the §11.3 adaptation, dlsdf-accel-do swaps the LESO for the
+  # acceleration-based observer (docs/model.md §10.2, variant B).
+  - name: dlsdf-variants
+    title: "S1: DLSDF-SMC with the true state, with the gain adaptation, with the acceleration-based observer"
     scenarios: [s1-paper]
     controllers:
       - dlsdf
-      - {label: dlsdf-no-do, controller: dlsdf, set: [estimation.observer.kind=none]}
-      - {label: fsmc-do, controller: fsmc, set: [estimation.observer.kind=eso]}
-      - {label: smc-do, controller: smc, set: [estimation.observer.kind=eso]}
       - {label: dlsdf-truth, controller: dlsdf, set: [estimation.state_source=truth]}
       - {label: dlsdf-adapt, controller: dlsdf, set: [controller.adaptation.enabled=true]}
       - {label: dlsdf-accel-do, controller: dlsdf, set: [estimation.observer.kind=acceleration]}
+
+  # The accelerometer model (docs/model.md §3): the paper's point sample at 100 Hz against the
+  # integrating accelerometer the other studies use (the mean specific force over each period). A
+  # point sample aliases a sign-law SMC's loop-synchronous chattering into a bias of the estimate.
+  - name: sensing
+    title: "S1: the accelerometer point-sampled (the paper) or averaging over its period (the default), for SMC and DLSDF-SMC"
+    scenarios: [s1-paper]
+    controllers:
+      - smc
+      - {label: smc-accel-point, controller: smc, set: [sensors.accel_averaging=false]}
+      - dlsdf
+      - {label: dlsdf-accel-point, controller: dlsdf, set: [sensors.accel_averaging=false]}
+    design:
+      factors:
+        - {name: controller, levels: [smc, dlsdf]}
+        - {name: accelerometer, levels: [averaging, point]}
+      cells:
+        smc: [smc, averaging]
+        smc-accel-point: [smc, point]
+        dlsdf: [dlsdf, averaging]
+        dlsdf-accel-point: [dlsdf, point]
+
+  # The airframe (docs/model.md §2.1): Table 3's rotor coefficients give a hover speed of
+  # 17.5 rad/s (167 rpm), about 30 times too slow for a 2.75-kg vehicle; the `realistic` preset
+  # keeps the body and gives the rotors K_t = 2.7e-5, K_d = 4.3e-7 (500 rad/s) and a rotor inertia.
+  - name: airframe
+    title: "S1: the three presets on the paper's airframe and on the physically realistic one"
+    scenarios: [s1-paper]
+    controllers:
+      - smc
+      - fsmc
+      - dlsdf
+      - {label: smc-realistic, controller: smc, set: [airframe=realistic]}
+      - {label: fsmc-realistic, controller: fsmc, set: [airframe=realistic]}
+      - {label: dlsdf-realistic, controller: dlsdf, set: [airframe=realistic]}
+    design:
+      factors:
+        - {name: controller, levels: [smc, fsmc, dlsdf]}
+        - {name: airframe, levels: [paper, realistic]}
+      cells:
+        smc: [smc, paper]
+        fsmc: [fsmc, paper]
+        dlsdf: [dlsdf, paper]
+        smc-realistic: [smc, realistic]
+        fsmc-realistic: [fsmc, realistic]
+        dlsdf-realistic: [dlsdf, realistic]
 
   # Not in the paper: the standard controllers a reader would compare against, each with and
   # without the same LESO, so that "the observer helps any controller" and "DLSDF beats PID with an

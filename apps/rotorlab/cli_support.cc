@@ -1,6 +1,10 @@
 #include "cli_support.h"
 
+#include <fmt/format.h>
+
 #include <csignal>
+
+#include "rotorlab/sim/gain_check.h"
 
 namespace rotorlab::cli {
 namespace {
@@ -14,6 +18,12 @@ extern "C" void HandleStopSignal(int /*signal*/) {
 }
 
 }  // namespace
+
+void PrintGainWarnings(std::string_view file, const ScenarioParams& scenario) {
+  for (const GainShortfall& g : SwitchingGainShortfalls(scenario)) {
+    fmt::print(stderr, "{}: warning: {}\n", file, FormatShortfall(g));
+  }
+}
 
 std::atomic<bool>& StopOnSignal::Flag() {
   return g_stop;

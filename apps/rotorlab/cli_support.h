@@ -3,8 +3,18 @@
 
 #include <atomic>
 #include <stdexcept>
+#include <string_view>
+
+namespace rotorlab {
+struct ScenarioParams;
+}  // namespace rotorlab
 
 namespace rotorlab::cli {
+
+// One stderr line per channel whose sliding-mode switching gain is below the disturbance bound of
+// the scenario (sim/gain_check.h): "FILE: warning: controller.x.k = 0.5 m/s^2 is below ...". A
+// warning, not an error: validate and analyze still exit 0.
+void PrintGainWarnings(std::string_view file, const ScenarioParams& scenario);
 
 // Bad input found before anything is written: one line on stderr, exit 2.
 struct BadInput : std::runtime_error {

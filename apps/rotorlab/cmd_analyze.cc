@@ -9,11 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.h"
 #include "commands.h"
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/control/laws/linear_analysis.h"
 #include "rotorlab/control/laws/lqr_design.h"
+#include "rotorlab/sim/gain_check.h"
 #include "rotorlab/sim/simulator.h"
 
 namespace rotorlab::cli {
@@ -179,6 +181,7 @@ void RegisterAnalyze(CLI::App& app, int& exit_code) {
   cmd->callback([scenario, controller, &exit_code] {
     try {
       const ScenarioParams s = LoadScenarioWithController(*scenario, *controller, {});
+      PrintGainWarnings(*scenario, s);
       fmt::print("{}\n", Analyze(s).dump(2));
       exit_code = kExitOk;
     } catch (const ConfigError& e) {

@@ -77,6 +77,14 @@ SweepPlan LoadSweep(const SweepOptions& opt, std::optional<Shard>& shard) {
 
   // The experiment with the --set values alone first: its own errors keep their own names.
   ExperimentPlan base = LoadExperimentPlan(opt.experiment, opt.seeds, opt.session.overrides);
+  for (const ExperimentStudy& study : base.studies) {
+    if (study.tuning) {
+      throw ConfigError(opt.experiment, 0, "",
+                        fmt::format("study '{}' tunes its controllers (a `tuning` block), which a "
+                                    "sweep does not do; run the experiment with rotorlab run",
+                                    study.name));
+    }
+  }
   std::vector<ExperimentPlan> points;
   const std::size_t n = GridPointCount(grid);
   if (grid.empty()) {

@@ -43,6 +43,7 @@
 #include "commands.h"
 #include "experiment_session.h"
 #include "rotorlab/config/builtin.h"
+#include "rotorlab/config/comparability.h"
 #include "rotorlab/config/experiment_reader.h"
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/experiment/tuning.h"
@@ -104,39 +105,6 @@ ExperimentDefinition LoadDefinition(const TuneOptions& opt) {
     return LoadBuiltinExperimentDefinition(opt.experiment, load);
   }
   return LoadExperimentDefinition(opt.experiment, load);
-}
-
-// The value at a dotted key ("controller.x.lambda", "disturbances[0].start_s") of a resolved
-// scenario's YAML, when it is a number.
-std::optional<double> NumberAt(const std::string& yaml, const std::string& key) {
-  YAML::Node node = YAML::Load(yaml);
-  std::size_t start = 0;
-  while (start <= key.size()) {
-    std::size_t end = key.find_first_of(".[", start);
-    if (end == std::string::npos) end = key.size();
-    std::string part = key.substr(start, end - start);
-    if (!part.empty() && part.back() == ']') part.pop_back();
-    if (!part.empty()) {
-      const bool index =
-          std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; });
-      if (index && node.IsSequence()) {
-        const std::size_t i = std::stoul(part);
-        if (i >= node.size()) return std::nullopt;
-        node = node[i];
-      } else if (node.IsMap() && node[part]) {
-        node = node[part];
-      } else {
-        return std::nullopt;
-      }
-    }
-    start = end + 1;
-  }
-  if (!node.IsScalar()) return std::nullopt;
-  try {
-    return node.as<double>();
-  } catch (const YAML::Exception&) {
-    return std::nullopt;
-  }
 }
 
 struct Problem {
@@ -303,7 +271,7 @@ Problem ReadProblem(const TuneOptions& opt) {
   // Start at the gains the experiment gives when the box holds them, else at the box centre. PIO
   // and the local NLopt methods evaluate the start first, so they never end worse than it.
   for (const TuningParam& param : p.params) {
-    const std::optional<double> v = NumberAt(p.scenario_yaml.front(), param.key);
+    const std::optional<double> v = ScenarioNumberAt(p.scenario_yaml.front(), param.key);
     p.start.push_back(
         v && *v >= param.lower && *v <= param.upper ? *v : 0.5 * (param.lower + param.upper));
   }

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.h"
 #include "commands.h"
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/control/controller_registry.h"
@@ -23,6 +24,7 @@ void RegisterValidate(CLI::App& app, int& exit_code) {
         const auto traj = MakeTrajectory(s.trajectory);
         const FeasibilityReport f = CheckFeasibility(*traj, s.airframe, s.horizon_s);
         for (const auto& w : f.warnings) fmt::print(stderr, "{}: warning: {}\n", file, w);
+        PrintGainWarnings(file, s);
         fmt::print("{}: ok ({}, {} s, trajectory {}, controller {})\n", file, s.name, s.horizon_s,
                    TrajectoryKindName(s.trajectory), ControllerName(s.controller));
       } catch (const ConfigError& e) {

@@ -16,9 +16,11 @@
 #include "cli_support.h"
 #include "commands.h"
 #include "progress.h"
+#include "study_tuning.h"
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/experiment/runner.h"
 #include "rotorlab/experiment/summary.h"
+#include "rotorlab/experiment/timing.h"
 #include "rotorlab/io/csv_writer.h"
 #include "rotorlab/io/experiment_writer.h"
 #include "rotorlab/io/file_writer.h"
@@ -81,9 +83,10 @@ class Session {
   nlohmann::json Manifest(const std::string& status) const;
   void OnRunDone(const RunRecord& record, const SimLog* log);
   void WriteResults();
+  void RunTimingPass(ExperimentSummary& summary) const;
   int Collective(int code) const { return mpi_ != nullptr ? mpi_->BroadcastInt(code) : code; }
 
-  const ExperimentPlan& plan_;
+  ExperimentPlan plan_;  // a copy: a tuned study's runs get their tuned values (study_tuning.h)
   const SessionOptions& opt_;
   const SweepPlan* sweep_;
   std::optional<Shard> shard_;
@@ -151,6 +154,7 @@ int Session::Prepare() {
       if (opt_.overwrite) {
         fs::remove_all(out_ / "runs");
         fs::remove_all(out_ / "figures");  // no stale report beside new results
+        fs::remove_all(out_ / "tuned");
         for (const char* f : {"manifest.json", "metrics.csv", "summary.json", "summary.md",
                               "plan.json", "report.html"}) {
           fs::remove(out_ / f);
@@ -245,7 +249,8 @@ void Session::OnRunDone(const RunRecord& record, const SimLog* log) {
 // Execute writes the manifest that says so). End-of-experiment additions go here.
 void Session::WriteResults() {
   if (!sweep()) {
-    const ExperimentSummary summary = SummarizeExperiment(plan_, done_);
+    ExperimentSummary summary = SummarizeExperiment(plan_, done_);
+    RunTimingPass(summary);
     io::WriteFileAtomic(out_ / "metrics.csv", io::FormatMetricsCsv(done_));
     io::WriteJsonAtomic(out_ / "summary.json", io::SummaryToJson(plan_, summary));
     io::WriteFileAtomic(out_ / "summary.md", io::FormatSummaryMarkdown(plan_, summary));
@@ -258,11 +263,40 @@ void Session::WriteResults() {
   // A shard writes no table: its runs alone would summarise a slice (rotorlab merge combines).
 }
 
+// The Table 6 execution time (experiment/timing.h): every group's controller replayed on its own
+// recorded inputs, one group at a time on this thread, after every run has finished (so no other
+// run competes for the machine).
+void Session::RunTimingPass(ExperimentSummary& summary) const {
+  if (!opt_.quiet) {
+    fmt::print(stderr, "{}: timing pass: {} controllers replayed on recorded inputs\n",
+               plan_.name, plan_.groups.size());
+  }
+  const std::size_t seeds = plan_.seeds.size();
+  for (std::size_t g = 0; g < plan_.groups.size() && g < summary.groups.size(); ++g) {
+    if (summary.groups[g].runs == 0 || g * seeds >= plan_.runs.size()) continue;
+    summary.groups[g].replay = MeasureControllerReplay(plan_.runs[g * seeds].params);
+  }
+}
+
 int Session::Execute() {
   const char* command = opt_.command.c_str();
   int code = writer_ ? Prepare() : kExitOk;
   code = Collective(code);
   if (code != kExitOk) return code;
+  // Tuned studies are tuned first (never in a sweep: cmd_sweep refuses them).
+  if (writer_ && !sweep() && HasTunedStudies(plan_)) {
+    code = TuneStudies(plan_, out_, jobs_, opt_.quiet, opt_.resume);
+    if (code != kExitOk) {
+      try {
+        nlohmann::json m = Manifest(code == kExitInterrupted ? "interrupted" : "failed");
+        m["runs_done"] = 0;
+        io::WriteJsonAtomic(manifest_path_, m);
+      } catch (const std::exception&) {
+        // The message TuneStudies printed matters more.
+      }
+      return code;
+    }
+  }
   if (mpi_ != nullptr) mpi_->Broadcast(resumed_);
   if (resumed_.size() != plan_.runs.size()) resumed_.assign(plan_.runs.size(), false);
 

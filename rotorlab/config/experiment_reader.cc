@@ -23,11 +23,14 @@
 #include <vector>
 
 #include "rotorlab/config/builtin.h"
+#include "rotorlab/config/comparability.h"
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/config/yaml_text.h"
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/core/fnv1a.h"
 #include "rotorlab/core/override_key.h"
+#include "rotorlab/experiment/tuning.h"
+#include "rotorlab/optim/minimizer_registry.h"
 
 namespace rotorlab {
 namespace {
@@ -49,7 +52,13 @@ constexpr std::string_view kControllerEntryKeys[] = {"label", "controller", "set
 // A controller file (`file:` in a controller entry, e.g. the tuned.yaml of `rotorlab tune`) holds
 // one controller entry; it does not refer to another file.
 constexpr std::string_view kControllerFileKeys[] = {"label", "controller", "set"};
-constexpr std::string_view kStudyKeys[] = {"name", "title", "scenarios", "controllers"};
+constexpr std::string_view kStudyKeys[] = {"name",        "title",  "scenarios",
+                                           "controllers", "design", "tuning"};
+constexpr std::string_view kTuningKeys[] = {"objective", "method", "budget",
+                                            "optimizer_seed", "seeds", "params"};
+constexpr std::string_view kDesignKeys[] = {"factors", "cells", "gain"};
+constexpr std::string_view kFactorKeys[] = {"name", "levels"};
+constexpr std::string_view kGainKeys[] = {"from", "to"};
 
 constexpr ExperimentKeySection kKeySections[] = {
     {"at the top level", kTopKeys},
@@ -58,6 +67,10 @@ constexpr ExperimentKeySection kKeySections[] = {
     {"in a controller entry", kControllerEntryKeys},
     {"in a controller file", kControllerFileKeys},
     {"in a study", kStudyKeys},
+    {"in a design", kDesignKeys},
+    {"in a design factor", kFactorKeys},
+    {"in a design gain", kGainKeys},
+    {"in a tuning block", kTuningKeys},
 };
 
 // A run count this large is a typo, not an experiment; refusing it early avoids allocating it.
@@ -227,6 +240,8 @@ class ExperimentReader {
     }
 
     BuildGroupsAndRuns();
+    CheckTuning();
+    FillComparability(plan_);
     return std::move(plan_);
   }
 
@@ -313,37 +328,37 @@ class ExperimentReader {
     return value;
   }
 
-  std::vector<std::uint64_t> ReadSeeds(const YAML::Node& node) const {
+  std::vector<std::uint64_t> ReadSeeds(const YAML::Node& node, const std::string& key = "seeds") const {
     std::vector<std::uint64_t> seeds;
     if (node.IsSequence()) {
-      if (node.size() == 0) Fail(node, "seeds", "must not be empty");
+      if (node.size() == 0) Fail(node, key, "must not be empty");
       std::set<std::uint64_t> seen;
       for (std::size_t i = 0; i < node.size(); ++i) {
-        const std::string key = IndexKey("seeds", i);
-        const std::uint64_t seed = ReadPositive(node[i], key);
+        const std::string item = IndexKey(key, i);
+        const std::uint64_t seed = ReadPositive(node[i], item);
         if (!seen.insert(seed).second) {
-          Fail(node[i], key, fmt::format("seed {} is listed twice", seed));
+          Fail(node[i], item, fmt::format("seed {} is listed twice", seed));
         }
         seeds.push_back(seed);
       }
       return seeds;
     }
     if (!node.IsMap()) {
-      Fail(node, "seeds",
+      Fail(node, key,
            fmt::format("expected a list of seeds or {{first, count}}, got {}", Describe(node)));
     }
-    const std::vector<Entry> entries = MapEntries(node, "seeds", kSeedRangeKeys, "in seeds");
+    const std::vector<Entry> entries = MapEntries(node, key, kSeedRangeKeys, "in seeds");
     std::uint64_t first = 1;
-    if (const Entry* e = FindEntry(entries, "first")) first = ReadPositive(e->value, "seeds.first");
+    if (const Entry* e = FindEntry(entries, "first")) first = ReadPositive(e->value, JoinKey(key, "first"));
     const Entry* count_entry = FindEntry(entries, "count");
-    if (count_entry == nullptr) Fail(node, "seeds", "missing required key 'count'");
-    const std::uint64_t count = ReadPositive(count_entry->value, "seeds.count");
+    if (count_entry == nullptr) Fail(node, key, "missing required key 'count'");
+    const std::uint64_t count = ReadPositive(count_entry->value, JoinKey(key, "count"));
     if (count > kMaxSeedCount) {
-      Fail(count_entry->value, "seeds.count",
+      Fail(count_entry->value, JoinKey(key, "count"),
            fmt::format("{} must be in [1, {}]", count, kMaxSeedCount));
     }
     if (first > std::numeric_limits<std::uint64_t>::max() - (count - 1)) {
-      Fail(count_entry->value, "seeds.count", "first + count - 1 overflows a 64-bit seed");
+      Fail(count_entry->value, JoinKey(key, "count"), "first + count - 1 overflows a 64-bit seed");
     }
     for (std::uint64_t i = 0; i < count; ++i) seeds.push_back(first + i);
     return seeds;
@@ -651,8 +666,323 @@ class ExperimentReader {
       if (controllers == nullptr) Fail(item, key, "missing required key 'controllers'");
       study.scenarios = ReadScenarioList(scenarios->value, JoinKey(key, "scenarios"));
       study.controllers = ReadControllerList(controllers->value, JoinKey(key, "controllers"));
+      if (const Entry* e = FindEntry(entries, "design")) {
+        study.design = ReadDesign(e->value, JoinKey(key, "design"), study.controllers);
+      }
+      if (const Entry* e = FindEntry(entries, "tuning")) {
+        study.tuning = ReadTuning(e->value, JoinKey(key, "tuning"), study.controllers);
+        tuning_origins_.push_back(TuningOrigin{plan_.studies.size(), JoinKey(key, "tuning"),
+                                               tuning_seeds_line_, tuning_param_lines_});
+      }
       plan_.studies.push_back(std::move(study));
     }
+  }
+
+  // A factorial design over the study's controllers (docs/experiment-format.md "Factorial
+  // designs"): every combination of levels is exactly one of the study's controller labels.
+  FactorialDesign ReadDesign(const YAML::Node& node, const std::string& key,
+                             const std::vector<std::string>& controllers) const {
+    if (!node.IsMap()) {
+      Fail(node, key,
+           fmt::format("expected a mapping with 'factors' and 'cells', got {}", Describe(node)));
+    }
+    const std::vector<Entry> entries = MapEntries(node, key, kDesignKeys, "in a design");
+    const Entry* factors = FindEntry(entries, "factors");
+    const Entry* cells = FindEntry(entries, "cells");
+    if (factors == nullptr) Fail(node, key, "missing required key 'factors'");
+    if (cells == nullptr) Fail(node, key, "missing required key 'cells'");
+    FactorialDesign design;
+    const std::string fkey = JoinKey(key, "factors");
+    RequireList(factors->value, fkey, "factors");
+    for (std::size_t i = 0; i < factors->value.size(); ++i) {
+      const std::string ikey = IndexKey(fkey, i);
+      const YAML::Node item = factors->value[i];
+      if (!item.IsMap()) {
+        Fail(item, ikey,
+             fmt::format("expected a mapping with 'name' and 'levels', got {}", Describe(item)));
+      }
+      const std::vector<Entry> fe = MapEntries(item, ikey, kFactorKeys, "in a design factor");
+      const Entry* name = FindEntry(fe, "name");
+      const Entry* levels = FindEntry(fe, "levels");
+      if (name == nullptr) Fail(item, ikey, "missing required key 'name'");
+      if (levels == nullptr) Fail(item, ikey, "missing required key 'levels'");
+      DesignFactor factor;
+      factor.name = ReadLabel(name->value, JoinKey(ikey, "name"), "factor name");
+      for (const DesignFactor& seen : design.factors) {
+        if (seen.name == factor.name) {
+          Fail(name->value, JoinKey(ikey, "name"),
+               fmt::format("factor '{}' is listed twice", factor.name));
+        }
+      }
+      const std::string lkey = JoinKey(ikey, "levels");
+      RequireList(levels->value, lkey, "levels");
+      for (std::size_t j = 0; j < levels->value.size(); ++j) {
+        const std::string level = ReadLabel(levels->value[j], IndexKey(lkey, j), "level");
+        if (std::find(factor.levels.begin(), factor.levels.end(), level) != factor.levels.end()) {
+          Fail(levels->value[j], IndexKey(lkey, j),
+               fmt::format("level '{}' is listed twice", level));
+        }
+        factor.levels.push_back(level);
+      }
+      if (factor.levels.size() < 2) {
+        Fail(levels->value, lkey, "a factor needs at least two levels");
+      }
+      design.factors.push_back(std::move(factor));
+    }
+
+    const std::string ckey = JoinKey(key, "cells");
+    if (!cells->value.IsMap()) {
+      Fail(cells->value, ckey,
+           fmt::format("expected a mapping of controller label -> [level, ...], got {}",
+                       Describe(cells->value)));
+    }
+    std::vector<std::optional<std::vector<std::size_t>>> by_controller(controllers.size());
+    std::size_t combinations = 1;
+    for (const DesignFactor& f : design.factors) combinations *= f.levels.size();
+    for (auto it = cells->value.begin(); it != cells->value.end(); ++it) {
+      const std::string label = ReadString(it->first, ckey);
+      const std::string lkey = JoinKey(ckey, label);
+      const auto pos = std::find(controllers.begin(), controllers.end(), label);
+      if (pos == controllers.end()) {
+        Fail(it->first, lkey,
+             fmt::format("'{}' is not a controller of this study; controllers: {}", label,
+                         JoinNames(controllers)));
+      }
+      auto& slot = by_controller[static_cast<std::size_t>(pos - controllers.begin())];
+      if (slot) Fail(it->first, lkey, fmt::format("cell '{}' is given twice", label));
+      const YAML::Node& levels = it->second;
+      if (!levels.IsSequence() || levels.size() != design.factors.size()) {
+        Fail(levels, lkey,
+             fmt::format("expected a list of {} levels (one per factor: {}), got {}",
+                         design.factors.size(), FactorNames(design), Describe(levels)));
+      }
+      std::vector<std::size_t> index;
+      for (std::size_t f = 0; f < design.factors.size(); ++f) {
+        const std::string level = ReadString(levels[f], IndexKey(lkey, f));
+        const auto& valid = design.factors[f].levels;
+        const auto l = std::find(valid.begin(), valid.end(), level);
+        if (l == valid.end()) {
+          Fail(levels[f], IndexKey(lkey, f),
+               fmt::format("unknown level '{}' of factor '{}'; levels: {}", level,
+                           design.factors[f].name, JoinNames(valid)));
+        }
+        index.push_back(static_cast<std::size_t>(l - valid.begin()));
+      }
+      for (std::size_t c = 0; c < by_controller.size(); ++c) {
+        if (by_controller[c] && *by_controller[c] == index) {
+          Fail(levels, lkey,
+               fmt::format("cell '{}' has the same levels as '{}'", label, controllers[c]));
+        }
+      }
+      slot = std::move(index);
+    }
+    for (std::size_t c = 0; c < controllers.size(); ++c) {
+      if (!by_controller[c]) {
+        Fail(cells->value, ckey,
+             fmt::format("controller '{}' of this study has no cell (a design's cells are the "
+                         "study's controllers)",
+                         controllers[c]));
+      }
+      design.cells.push_back(*by_controller[c]);
+    }
+    if (controllers.size() != combinations) {
+      Fail(cells->value, ckey,
+           fmt::format("{} cells for {} combinations of levels: a design must be a full factorial "
+                       "(every combination exactly once)",
+                       controllers.size(), combinations));
+    }
+
+    if (const Entry* gain = FindEntry(entries, "gain")) {
+      const std::string gkey = JoinKey(key, "gain");
+      if (!gain->value.IsMap()) {
+        Fail(gain->value, gkey,
+             fmt::format("expected a mapping with 'from' and 'to', got {}", Describe(gain->value)));
+      }
+      const std::vector<Entry> ge = MapEntries(gain->value, gkey, kGainKeys, "in a design gain");
+      const Entry* from = FindEntry(ge, "from");
+      const Entry* to = FindEntry(ge, "to");
+      if (from == nullptr) Fail(gain->value, gkey, "missing required key 'from'");
+      if (to == nullptr) Fail(gain->value, gkey, "missing required key 'to'");
+      for (const auto& [entry, slot] :
+           {std::pair{from, &design.gain_from}, std::pair{to, &design.gain_to}}) {
+        const std::string k = JoinKey(gkey, entry->name);
+        const std::string label = ReadString(entry->value, k);
+        if (std::find(controllers.begin(), controllers.end(), label) == controllers.end()) {
+          Fail(entry->value, k,
+               fmt::format("'{}' is not a controller of this study; controllers: {}", label,
+                           JoinNames(controllers)));
+        }
+        *slot = label;
+      }
+      if (*design.gain_from == *design.gain_to) {
+        Fail(to->value, JoinKey(gkey, "to"), "must differ from 'from'");
+      }
+    }
+    return design;
+  }
+
+  // A tuning block (docs/experiment-format.md "Tuned studies"). What needs the runs (the seeds
+  // against the experiment's, the params against the resolved scenarios) is checked in
+  // CheckTuning once the runs exist.
+  StudyTuning ReadTuning(const YAML::Node& node, const std::string& key,
+                         const std::vector<std::string>& controllers) {
+    if (!node.IsMap()) {
+      Fail(node, key,
+           fmt::format("expected a mapping with 'objective', 'budget', 'seeds' and 'params', got {}",
+                       Describe(node)));
+    }
+    const std::vector<Entry> entries = MapEntries(node, key, kTuningKeys, "in a tuning block");
+    StudyTuning t;
+    for (const char* required : {"objective", "budget", "seeds", "params"}) {
+      if (FindEntry(entries, required) == nullptr) {
+        Fail(node, key, fmt::format("missing required key '{}'", required));
+      }
+    }
+    const Entry* objective = FindEntry(entries, "objective");
+    t.objective = ReadString(objective->value, JoinKey(key, "objective"));
+    try {
+      (void)Objective::Parse(t.objective);
+    } catch (const ObjectiveError& e) {
+      Fail(objective->value, JoinKey(key, "objective"), e.what());
+    }
+    if (const Entry* e = FindEntry(entries, "method")) {
+      t.method = ReadString(e->value, JoinKey(key, "method"));
+      if (!MakeMinimizer(t.method)) {
+        std::vector<std::string> names;
+        for (const MinimizerInfo& m : MinimizerMethods()) names.emplace_back(m.name);
+        Fail(e->value, JoinKey(key, "method"),
+             fmt::format("unknown method '{}'; valid methods: {}", t.method, JoinNames(names)));
+      }
+    }
+    const Entry* budget = FindEntry(entries, "budget");
+    t.budget = static_cast<std::size_t>(ReadPositive(budget->value, JoinKey(key, "budget")));
+    if (const Entry* e = FindEntry(entries, "optimizer_seed")) {
+      t.optimizer_seed = ReadPositive(e->value, JoinKey(key, "optimizer_seed"));
+    }
+    const Entry* seeds = FindEntry(entries, "seeds");
+    t.seeds = ReadSeeds(seeds->value, JoinKey(key, "seeds"));
+    tuning_seeds_line_ = LineOf(seeds->value);
+
+    const Entry* params = FindEntry(entries, "params");
+    const std::string pkey = JoinKey(key, "params");
+    if (!params->value.IsMap() || params->value.size() == 0) {
+      Fail(params->value, pkey,
+           fmt::format("expected a mapping of controller label -> [dotted.key=lo:hi, ...], got {}",
+                       Describe(params->value)));
+    }
+    tuning_param_lines_.clear();
+    const auto minimizer = MakeMinimizer(t.method);
+    for (auto it = params->value.begin(); it != params->value.end(); ++it) {
+      const std::string label = ReadString(it->first, pkey);
+      const std::string lkey = JoinKey(pkey, label);
+      if (std::find(controllers.begin(), controllers.end(), label) == controllers.end()) {
+        Fail(it->first, lkey,
+             fmt::format("'{}' is not a controller of this study; controllers: {}", label,
+                         JoinNames(controllers)));
+      }
+      for (const TunedController& seen : t.controllers) {
+        if (seen.label == label) Fail(it->first, lkey, "listed twice");
+      }
+      RequireList(it->second, lkey, "dotted.key=lo:hi ranges");
+      TunedController c;
+      c.label = label;
+      std::set<std::string> keys;
+      for (std::size_t i = 0; i < it->second.size(); ++i) {
+        const std::string ikey = IndexKey(lkey, i);
+        const std::string text = ReadString(it->second[i], ikey);
+        try {
+          const TuningParam param = ParseTuningParam(text);
+          if (!keys.insert(param.key).second) {
+            Fail(it->second[i], ikey, fmt::format("the key {} is given twice", param.key));
+          }
+        } catch (const std::invalid_argument& e) {
+          Fail(it->second[i], ikey, e.what());
+        }
+        c.params.push_back(text);
+      }
+      const std::size_t minimum = minimizer->MinimumBudget(c.params.size());
+      if (t.budget < minimum) {
+        Fail(budget->value, JoinKey(key, "budget"),
+             fmt::format("{} is below the {} evaluations {} needs for {} parameters of '{}'",
+                         t.budget, minimum, t.method, c.params.size(), label));
+      }
+      tuning_param_lines_.push_back(LineOf(it->second));
+      t.controllers.push_back(std::move(c));
+    }
+    return t;
+  }
+
+  // The checks that need the runs: the training seeds are not seeds of the experiment (else the
+  // comparison would not be on held-out seeds), and every tuned key is one the resolved scenario
+  // accepts at the centre of its range and at each bound (as `rotorlab tune` checks --param).
+  void CheckTuning() {
+    for (const TuningOrigin& origin : tuning_origins_) {
+      ExperimentStudy& study = plan_.studies[origin.study];
+      StudyTuning& t = *study.tuning;
+      for (const std::uint64_t seed : t.seeds) {
+        if (std::find(plan_.seeds.begin(), plan_.seeds.end(), seed) != plan_.seeds.end()) {
+          Fail(Origin{origin.seeds_line, JoinKey(origin.key, "seeds")},
+               fmt::format("training seed {} is also a seed of the experiment; the tuned "
+                           "controllers must be compared on held-out seeds",
+                           seed));
+        }
+      }
+      for (std::size_t ci = 0; ci < t.controllers.size(); ++ci) {
+        TunedController& c = t.controllers[ci];
+        const Origin where{origin.param_lines[ci], JoinKey(JoinKey(origin.key, "params"), c.label)};
+        std::vector<TuningParam> params;
+        for (const std::string& text : c.params) params.push_back(ParseTuningParam(text));
+        std::vector<std::string> yamls;
+        for (const RunGroup& g : plan_.groups) {
+          if (g.controller != c.label) continue;
+          for (const RunSpec& run : plan_.runs) {
+            if (run.scenario == g.scenario && run.controller == g.controller) {
+              yamls.push_back(DumpScenarioYaml(run.params));
+              break;
+            }
+          }
+        }
+        std::vector<double> centre;
+        for (const TuningParam& p : params) centre.push_back(0.5 * (p.lower + p.upper));
+        const auto apply = [&](const std::vector<double>& x, const std::string& what) {
+          const std::vector<std::string> overrides = CandidateOverrides(params, x);
+          for (const std::string& yaml : yamls) {
+            try {
+              ParseScenario(yaml, "tuning", overrides);
+            } catch (const ConfigError& e) {
+              const std::string m = e.what();
+              const std::string prefix = "--set: ";
+              Fail(where, fmt::format("{}: {}", what,
+                                      m.starts_with(prefix) ? m.substr(prefix.size()) : m));
+            }
+          }
+        };
+        apply(centre, "at the centre of the ranges");
+        for (std::size_t i = 0; i < params.size(); ++i) {
+          for (const bool upper : {false, true}) {
+            std::vector<double> x = centre;
+            x[i] = upper ? params[i].upper : params[i].lower;
+            apply(x, fmt::format("{} at its {} bound", params[i].key, upper ? "upper" : "lower"));
+          }
+        }
+        const ControllerDef& def = controllers_.at(c.label);
+        c.controller = def.controller;
+        c.entry_set.clear();
+        for (const Override& o : def.set) c.entry_set.push_back(o.text);
+        c.start.clear();
+        for (const TuningParam& p : params) {
+          const std::optional<double> v =
+              yamls.empty() ? std::nullopt : ScenarioNumberAt(yamls.front(), p.key);
+          c.start.push_back(v && *v >= p.lower && *v <= p.upper ? *v : 0.5 * (p.lower + p.upper));
+        }
+      }
+    }
+  }
+
+  static std::string FactorNames(const FactorialDesign& design) {
+    std::vector<std::string> names;
+    for (const DesignFactor& f : design.factors) names.push_back(f.name);
+    return JoinNames(names);
   }
 
   // ---- expansion ----
@@ -689,6 +1019,21 @@ class ExperimentReader {
         hash.Add(run.controller);
         hash.Add(DumpScenarioYaml(run.params));
         plan_.runs.push_back(std::move(run));
+      }
+    }
+    // A tuned study's runs depend on its tuning (deterministic given the spec): hash the spec.
+    for (const ExperimentStudy& study : plan_.studies) {
+      if (!study.tuning) continue;
+      const StudyTuning& t = *study.tuning;
+      hash.Add("tuning");
+      hash.Add(study.name);
+      hash.Add(t.objective);
+      hash.Add(t.method);
+      hash.Add(fmt::format("{} {}", t.budget, t.optimizer_seed));
+      for (const std::uint64_t seed : t.seeds) hash.Add(fmt::format("{}", seed));
+      for (const TunedController& c : t.controllers) {
+        hash.Add(c.label);
+        for (const std::string& p : c.params) hash.Add(p);
       }
     }
     plan_.config_hash = hash.Hex();
@@ -785,6 +1130,16 @@ class ExperimentReader {
   std::map<std::string, ScenarioDef> scenarios_;
   std::map<std::string, ControllerDef> controllers_;
   std::map<std::string, std::string> texts_;  // scenario text by built-in name or path
+  // Where each tuning block is, for CheckTuning's messages.
+  struct TuningOrigin {
+    std::size_t study = 0;
+    std::string key;
+    int seeds_line = 0;
+    std::vector<int> param_lines;
+  };
+  std::vector<TuningOrigin> tuning_origins_;
+  std::vector<int> tuning_param_lines_;
+  int tuning_seeds_line_ = 0;
 };
 
 }  // namespace

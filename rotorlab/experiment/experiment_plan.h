@@ -38,12 +38,74 @@ struct RunGroup {
   std::string controller;  // controller-variant label
 };
 
+// A study whose controllers are the cells of a full factorial design (docs/experiment-format.md,
+// "Factorial designs"): every combination of the factors' levels is exactly one controller label
+// of the study. The findings then add each factor's main effect and, with a gain, the share of the
+// gain from one cell to another that each factor explains (experiment/findings.h).
+struct DesignFactor {
+  std::string name;                 // e.g. "observer"
+  std::vector<std::string> levels;  // e.g. {"none", "LESO"}; the first is the reference level
+};
+
+struct FactorialDesign {
+  std::vector<DesignFactor> factors;
+  // For each controller label of the study, in the study's order: its level index per factor.
+  std::vector<std::vector<std::size_t>> cells;
+  // The gain the attribution splits: from one cell (controller label) to another; both absent
+  // when the design declares no gain.
+  std::optional<std::string> gain_from;
+  std::optional<std::string> gain_to;
+};
+
+// One resolved scenario key whose value differs between a study's controllers (docs/
+// experiment-output.md "comparability"): the dotted key and, per controller label in the study's
+// order, the value as the resolved scenario writes it (nullopt where the key does not exist for
+// that controller, e.g. a gain of another controller family).
+struct ComparabilityRow {
+  std::string key;
+  std::vector<std::optional<std::string>> values;
+};
+
+// A study whose controllers are tuned before the experiment runs (docs/experiment-format.md
+// "Tuned studies"): each listed controller label is tuned with the same objective, method, budget
+// and optimizer seed on the training seeds (disjoint from the experiment's seeds, which are then
+// held out), and every run of that label uses the tuned values (experiment/tuning.h; the CLI runs
+// the search, apps/rotorlab/study_tuning.cc).
+struct TunedController {
+  std::string label;
+  std::optional<std::string> controller;  // the entry's controller name (for tuned/LABEL.yaml)
+  std::vector<std::string> entry_set;     // the entry's own overrides, before the tuned values
+  std::vector<std::string> params;        // "dotted.key=lo:hi", as `rotorlab tune --param`
+  std::vector<double> start;        // the experiment's own value of each key (box centre outside)
+  // Filled once tuned: the best overrides ("key=value"), the objective on the training seeds at the
+  // start point and at the best point, and the evaluations used.
+  std::vector<std::string> tuned;
+  std::optional<double> objective_start;
+  std::optional<double> objective_best;
+  std::size_t evaluations = 0;
+};
+
+struct StudyTuning {
+  std::string objective;  // an experiment/tuning.h objective expression
+  std::string method = "pio";
+  std::size_t budget = 0;
+  std::uint64_t optimizer_seed = 1;
+  std::vector<std::uint64_t> seeds;  // training seeds
+  std::vector<TunedController> controllers;
+  bool done = false;  // the tuned values are applied to the runs
+};
+
 struct ExperimentStudy {
   std::string name;                      // e.g. "paper-comparison"
   std::string title;                     // one line for the report
   std::vector<std::string> scenarios;    // labels, in order
   std::vector<std::string> controllers;  // labels, in order
   std::vector<std::size_t> groups;       // indices into ExperimentPlan::groups, scenario-major
+  std::optional<FactorialDesign> design;
+  std::optional<StudyTuning> tuning;
+  // Filled by the config layer from the runs (config/comparability.h); empty when every
+  // controller of the study runs the same resolved scenario but for its controller.
+  std::vector<ComparabilityRow> comparability;
 };
 
 struct ExperimentPlan {

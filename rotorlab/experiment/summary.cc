@@ -264,6 +264,9 @@ ExperimentSummary SummarizeExperiment(const ExperimentPlan& plan,
     }
     out.groups.push_back(std::move(gs));
   }
+  out.findings = ComputeFindings(plan, [&](std::size_t g, std::size_t row) {
+    return std::span<const std::optional<double>>(runs[g].values[row]);
+  });
   return out;
 }
 

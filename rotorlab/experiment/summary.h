@@ -14,8 +14,10 @@
 #include <vector>
 
 #include "rotorlab/experiment/experiment_plan.h"
+#include "rotorlab/experiment/findings.h"
 #include "rotorlab/experiment/runner.h"
 #include "rotorlab/experiment/statistics.h"
+#include "rotorlab/experiment/timing.h"
 
 namespace rotorlab {
 
@@ -37,10 +39,13 @@ struct GroupSummary {
   std::size_t failures = 0;  // diverged
   double failure_rate = 0.0;
   std::vector<MetricSummary> metrics;  // MetricTable() order
-  // M9, measured: mean of the runs' mean compute time, max of their p99, mean wall time.
+  // M9, measured in the loop: mean of the runs' mean compute time, max of their p99, mean wall
+  // time.
   double compute_mean_us = 0.0;
   double compute_p99_us = 0.0;
   double wall_time_mean_s = 0.0;
+  // The dedicated timing pass (experiment/timing.h), when the caller ran one: the Table 6 column.
+  std::optional<ReplayTiming> replay;
 };
 
 struct ExperimentSummary {
@@ -48,6 +53,9 @@ struct ExperimentSummary {
   std::size_t runs_planned = 0;
   std::size_t runs_done = 0;
   std::vector<GroupSummary> groups;  // plan.groups order
+  // Every study's pairwise comparisons (and a design's effects) on the headline metrics
+  // (experiment/findings.h).
+  std::vector<Finding> findings;
 };
 
 // `records` may be any subset of the plan's runs (an interrupted experiment); groups with no

@@ -1,6 +1,7 @@
 # Edge module: atomic file writes, the log CSV writer, JSON helpers, the experiment result files
 # and the figure traces.
 rotorlab_add_module(io
-  SOURCES file_writer.cc csv_writer.cc experiment_writer.cc trace_writer.cc
+  SOURCES file_writer.cc csv_writer.cc experiment_writer.cc findings_writer.cc markdown_text.cc
+          trace_writer.cc
   DEPS core experiment
   PUBLIC_LIBS nlohmann_json::nlohmann_json fmt::fmt)

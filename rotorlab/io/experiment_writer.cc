@@ -16,6 +16,8 @@
 #include <string_view>
 
 #include "rotorlab/dynamics/plant.h"
+#include "rotorlab/io/findings_writer.h"
+#include "rotorlab/io/markdown_text.h"
 #include "rotorlab/metrics/run_metrics.h"
 #include "rotorlab/sim/simulator.h"
 
@@ -170,98 +172,15 @@ json MetricJson(const MetricInfo& info, const MetricSummary* ms) {
 
 // ------------------------------------------------------------------ Markdown numbers
 
-// "-0.00" reads as a sign error in a table; a value that rounds to zero is shown unsigned.
-std::string DropNegativeZero(std::string s) {
-  if (!s.empty() && s[0] == '-' && s.find_first_not_of("0.", 1) == std::string::npos) {
-    s.erase(0, 1);
-  }
-  return s;
-}
+using md::Code;
+using md::DiffText;
+using md::Fixed;
+using md::MeanCi;
+using md::Percent;
+using md::Sig;
+using md::UnitText;
 
-// Decimal exponent of |x| after rounding to `sig` significant digits (9.996 at 3 digits is 10.0,
-// exponent 1), so the number of decimals follows the digits actually shown.
-int RoundedExponent(double x, int sig) {
-  const std::string e = fmt::format("{:.{}e}", x, sig - 1);
-  return std::atoi(e.c_str() + e.find('e') + 1);
-}
-
-// `sig` significant digits: fixed notation for magnitudes read at a glance, scientific outside.
-std::string Sig(double x, int sig = 3) {
-  if (!std::isfinite(x)) return fmt::format("{}", x);
-  if (x == 0.0) return "0";
-  const int e = RoundedExponent(x, sig);
-  if (e < -3 || e >= 6) return fmt::format("{:.{}e}", x, sig - 1);
-  return DropNegativeZero(fmt::format("{:.{}f}", x, std::max(0, sig - 1 - e)));
-}
-
-// Decimals that show a 95 % half-width with two significant digits; nullopt when that would need
-// more than six decimals (the numbers then go in scientific notation).
-std::optional<int> CiDecimals(double half_width) {
-  if (!(half_width > 0.0) || !std::isfinite(half_width)) return std::nullopt;
-  const int decimals = std::max(0, 1 - RoundedExponent(half_width, 2));
-  if (decimals > 6) return std::nullopt;
-  return decimals;
-}
-
-std::string Fixed(double x, int decimals) {
-  return DropNegativeZero(fmt::format("{:.{}f}", x, decimals));
-}
-
-// mean ± half-width of the 95 % interval, the mean rounded to the half-width's precision; the plain
-// mean without an interval (n = 1).
-std::string MeanCi(double mean, const std::optional<double>& low,
-                   const std::optional<double>& high) {
-  if (!low || !high) return Sig(mean);
-  const double half_width = 0.5 * (*high - *low);
-  const std::optional<int> decimals = CiDecimals(half_width);
-  if (!decimals) return fmt::format("{} ± {}", Sig(mean), Sig(half_width, 2));
-  return fmt::format("{} ± {}", Fixed(mean, *decimals), Fixed(half_width, *decimals));
-}
-
-// A paired difference as "mean" and " [low, high]" (empty without an interval, n = 1), so the
-// unit can go between them.
-struct DiffText {
-  std::string mean;
-  std::string interval;
-};
-
-DiffText Diff(const PairedComparison& p) {
-  if (!p.ci95_low || !p.ci95_high) return {Sig(p.mean_diff), ""};
-  const double low = *p.ci95_low;
-  const double high = *p.ci95_high;
-  const std::optional<int> decimals = CiDecimals(0.5 * (high - low));
-  if (!decimals) return {Sig(p.mean_diff), fmt::format(" [{}, {}]", Sig(low), Sig(high))};
-  return {Fixed(p.mean_diff, *decimals),
-          fmt::format(" [{}, {}]", Fixed(low, *decimals), Fixed(high, *decimals))};
-}
-
-std::string Percent(double fraction) {
-  return fmt::format("{} %", Sig(100.0 * fraction));
-}
-
-// ------------------------------------------------------------------ Markdown text
-
-// Labels go in code spans; '|' would end the table cell even there (GFM), so it is escaped.
-std::string Code(std::string_view label) {
-  std::string escaped;
-  for (const char c : label) {
-    if (c == '|') escaped += '\\';
-    escaped += c;
-  }
-  const std::string_view fence = label.find('`') == std::string_view::npos ? "`" : "`` ";
-  const std::string_view close = fence.size() == 1 ? "`" : " ``";
-  return fmt::format("{}{}{}", fence, escaped, close);
-}
-
-// Units such as "m^2*s" in plain table text: a lone '*' may start emphasis.
-std::string UnitText(std::string_view unit) {
-  std::string out;
-  for (const char c : unit) {
-    if (c == '*' || c == '|' || c == '_') out += '\\';
-    out += c;
-  }
-  return out;
-}
+DiffText Diff(const PairedComparison& p) { return md::Diff(p.mean_diff, p.ci95_low, p.ci95_high); }
 
 // 1, 2, 3, 7 -> "1–3, 7": a hundred seeds stay one short line.
 std::string SeedList(const std::vector<std::uint64_t>& seeds) {
@@ -328,8 +247,8 @@ constexpr std::array kRequirements = {
                 "deviation_count", Rule::kEveryRunZero, 0.0},
     Requirement{"Returns after a deviation", "`remains_deviated` = 0 in every run",
                 "remains_deviated", Rule::kEveryRunZero, 0.0},
-    Requirement{"Chattering below 1 %", "mean `chattering_pct` < 1", "chattering_pct",
-                Rule::kMeanBelow, 1.0},
+    Requirement{"Chattering below 1 %", "mean `chattering_tracking_pct` < 1",
+                "chattering_tracking_pct", Rule::kMeanBelow, 1.0},
     Requirement{"Steady-state error below 0.1 m", "mean `steady_state_error_m` < 0.1",
                 "steady_state_error_m", Rule::kMeanBelow, 0.1},
     Requirement{"Settling within 10 s",
@@ -339,8 +258,9 @@ constexpr std::array kRequirements = {
                 "overshoot_pct", Rule::kEveryRunBelow, 10.0},
     Requirement{"Estimation delay below 0.1 s", "`pe_delay_s` < 0.1 in every run where defined",
                 "pe_delay_s", Rule::kEveryRunBelow, 0.1},
-    Requirement{"Control energy within 10 % of the ideal", "mean `control_energy_excess_pct` < 10",
-                "control_energy_excess_pct", Rule::kMeanBelow, 10.0},
+    Requirement{"Control energy within 10 % of the ideal",
+                "mean `control_energy_excess_tracking_pct` < 10",
+                "control_energy_excess_tracking_pct", Rule::kMeanBelow, 10.0},
 };
 
 std::string_view Decide(const Requirement& req, const GroupSummary* g) {
@@ -409,35 +329,70 @@ void WriteHeader(std::string& out, const ExperimentPlan& plan, const ExperimentS
   Line(out);
 }
 
+// The execution-time cell: the replay pass's median [p99], else the in-loop mean (p99).
+std::string ExecutionCell(const GroupSummary& g) {
+  if (g.replay) {
+    return fmt::format("{} [p99 {}]", Sig(g.replay->median_us), Sig(g.replay->p99_us));
+  }
+  return fmt::format("{} (in-loop mean; p99 {})", Sig(g.compute_mean_us), Sig(g.compute_p99_us));
+}
+
 void WriteTable6(std::string& out, const ExperimentPlan& plan, const ExperimentSummary& summary,
                  const ExperimentStudy& study, const std::string& scenario) {
   Line(out, "**Table 6 style** (the paper's summary table, with this project's metrics):");
   Line(out);
   Line(out,
        "| controller | runs | failure rate | execution time (µs per call) | chattering (%) | "
-       "control input energy (%) | steady-state error (m) |");
-  Line(out, "|---|---|---|---|---|---|---|");
+       "control input energy (%) | tracking RMSE (m) | steady-state error (m) |");
+  Line(out, "|---|---|---|---|---|---|---|---|");
+  bool replay = false;
   for (const std::string& controller : study.controllers) {
     const GroupSummary* g = LookupGroup(summary, scenario, controller);
     const bool ran = g != nullptr && g->runs > 0;
+    replay = replay || (g != nullptr && g->replay);
     const std::string failure_rate =
         ran ? fmt::format("{} ({}/{})", Percent(g->failure_rate), g->failures, g->runs) : "—";
-    const std::string execution =
-        ran ? fmt::format("{} (p99 {})", Sig(g->compute_mean_us), Sig(g->compute_p99_us)) : "—";
-    Line(out,
-         fmt::format("| {} | {} | {} | {} | {} | {} | {} |", Code(controller),
-                     RunsCell(g, plan.seeds.size()), failure_rate, execution,
-                     MetricCell(g, "chattering_pct"), MetricCell(g, "control_energy_excess_pct"),
-                     MetricCell(g, "steady_state_error_m")));
+    const std::string execution = ran ? ExecutionCell(*g) : "—";
+    Line(out, fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |", Code(controller),
+                          RunsCell(g, plan.seeds.size()), failure_rate, execution,
+                          MetricCell(g, "chattering_tracking_pct"),
+                          MetricCell(g, "control_energy_excess_tracking_pct"),
+                          MetricCell(g, "rmse_pos_tracking_m"),
+                          MetricCell(g, "steady_state_error_m")));
   }
   Line(out);
-  Line(out,
-       "Execution time is the controller's compute time per call, measured on this machine (M9: "
-       "the mean over the runs of each run's mean, and the largest run p99, after "
-       "100 warm-up calls): it depends on the machine, the build and the load, not only on the "
-       "controller. Chattering is `chattering_pct`, control input energy the excess over ideal "
-       "tracking `control_energy_excess_pct`, steady-state error `steady_state_error_m` (docs/"
-       "metrics.md).");
+  std::string timing;
+  if (replay) {
+    const GroupSummary* any = nullptr;
+    for (const std::string& controller : study.controllers) {
+      const GroupSummary* g = LookupGroup(summary, scenario, controller);
+      if (g != nullptr && g->replay && any == nullptr) any = g;
+    }
+    timing = fmt::format(
+        "Execution time is the controller's compute time per call from a dedicated timing pass "
+        "after the runs: the inputs the controller received over the first {} calls of the "
+        "group's first seed, replayed in order to a freshly built controller, {} times on one "
+        "thread, every call after the first 100 timed with steady_clock; the median over all "
+        "those calls and, in brackets, their p99 (summary.json `timing` also gives the range of "
+        "the repetitions' medians and the timer's own cost, {} µs per reading pair, which every "
+        "number includes). It is measured on this machine and depends on it, the build and the "
+        "load; the medians rank controllers reliably only on a quiet machine.",
+        any->replay->calls_per_repetition + 100, any->replay->repetitions,
+        Sig(any->replay->timer_overhead_us, 2));
+  } else {
+    timing =
+        "Execution time is the controller's compute time per call measured inside the loop of "
+        "every run (M9: the mean over the runs of each run's mean, and the largest run p99, "
+        "after 100 warm-up calls), on a machine shared with the other runs: it depends on the "
+        "machine, the build and the load, not only on the controller.";
+  }
+  Line(out, timing +
+                " Chattering (`chattering_tracking_pct`), control input energy (the excess over "
+                "ideal tracking, `control_energy_excess_tracking_pct`) and the tracking RMSE "
+                "(`rmse_pos_tracking_m`) are over the tracking phase, from "
+                "`metrics.tracking_start_s` (the take-off to the path left out; the whole run "
+                "when unset); steady-state error `steady_state_error_m` is over the last 10 s "
+                "(docs/metrics.md).");
   Line(out);
 }
 
@@ -490,17 +445,56 @@ void WritePaired(std::string& out, const ExperimentSummary& summary, const Exper
     const GroupSummary* g = LookupGroup(summary, scenario, *controller);
     Line(out, fmt::format("* {}: {}; {}", Code(*controller),
                           PairedPart(g, "SSE", "steady_state_error_m", "m"),
-                          PairedPart(g, "chattering", "chattering_pct", "pp")));
+                          PairedPart(g, "chattering", "chattering_tracking_pct", "pp")));
   }
   Line(out);
 }
 
-void WriteStudies(std::string& out, const ExperimentPlan& plan, const ExperimentSummary& summary) {
+// The study's findings, design effects and comparability (findings_writer.h), between the markers
+// the report replaces with its own rendering of the same summary.json.
+void WriteStudyPreamble(std::string& out, const json& summary_json, const ExperimentStudy& study) {
+  Line(out, fmt::format("{}{} -->", kPreambleBegin, study.name));
+  Line(out);
+  out += FormatStudyPreambleMarkdown(summary_json, study.name);
+  Line(out, kBlockEnd);
+  Line(out);
+}
+
+void WriteFindingsAppendix(std::string& out, const json& summary_json) {
+  const std::string tables = FormatFindingsAppendixMarkdown(summary_json);
+  if (tables.empty()) return;
+  Line(out, "## Appendix: all pairwise findings");
+  Line(out);
+  Line(out,
+       "Every comparison behind the Findings paragraphs: for each study and scenario every pair "
+       "of its controllers (Δ = first − second) on each headline metric, and for a factorial "
+       "design each factor's main effects, the gain and its attribution; paired by seed, 95 % CI "
+       "(Student t); the verdict names the better side only where the CI excludes 0 (summary.json "
+       "`findings`).");
+  Line(out);
+  out += tables;
+}
+
+void WriteDifferences(std::string& out, const json& summary_json) {
+  const std::string list = FormatDifferencesMarkdown(summary_json);
+  if (list.empty()) return;
+  Line(out);
+  Line(out, "## Differences from the paper");
+  Line(out);
+  Line(out, kDifferencesBegin);
+  Line(out);
+  out += list;
+  Line(out, kBlockEnd);
+}
+
+void WriteStudies(std::string& out, const ExperimentPlan& plan, const ExperimentSummary& summary,
+                  const json* summary_json) {
   for (const ExperimentStudy& study : plan.studies) {
     Line(out, fmt::format("## {}", study.title.empty() ? study.name : study.title));
     Line(out);
     Line(out, fmt::format("Study `{}`.", study.name));
     Line(out);
+    if (summary_json != nullptr) WriteStudyPreamble(out, *summary_json, study);
     for (const std::string& scenario : study.scenarios) {
       Line(out, fmt::format("### Scenario {}", Code(scenario)));
       Line(out);
@@ -535,10 +529,11 @@ void WriteAppendix(std::string& out, const ExperimentPlan& plan, const Experimen
       Line(out);
       continue;
     }
-    Line(out, fmt::format("{} runs, {} diverged; controller compute time {} µs per call (p99 {}); "
+    Line(out, fmt::format("{} runs, {} diverged; controller compute time {} µs per call{}; "
                           "wall time {} s per run.",
-                          RunsCell(&g, plan.seeds.size()), g.failures, Sig(g.compute_mean_us),
-                          Sig(g.compute_p99_us), Sig(g.wall_time_mean_s)));
+                          RunsCell(&g, plan.seeds.size()), g.failures, ExecutionCell(g),
+                          g.replay ? " (timing pass: median [p99])" : "",
+                          Sig(g.wall_time_mean_s)));
     Line(out);
     const bool paired = summary.baseline.has_value();
     Line(out, fmt::format("| metric | unit | n | mean ± CI | median | worst | CVaR 0.9 | "
@@ -725,6 +720,38 @@ RunRecord RunRecordFromJson(const json& in) {
   return r;
 }
 
+// A group's timing: the dedicated replay pass when it ran (experiment/timing.h), else the in-loop
+// measurement of the runs (median undefined); the in-loop numbers are kept beside it.
+template <class Measured>
+json TimingJson(const GroupSummary& g, const Measured& measured) {
+  json t = json::object();
+  if (g.replay) {
+    const ReplayTiming& r = *g.replay;
+    t["method"] = "replay";
+    t["controller_compute_median_us"] = r.median_us;
+    t["controller_compute_p99_us"] = r.p99_us;
+    t["controller_compute_mean_us"] = r.mean_us;
+    t["controller_compute_repetition_median_us"] =
+        json::array({r.repetition_median_min_us, r.repetition_median_max_us});
+    t["timed_calls_per_repetition"] = r.calls_per_repetition;
+    t["repetitions"] = r.repetitions;
+    t["timer_overhead_us"] = r.timer_overhead_us;
+  } else {
+    t["method"] = g.runs > 0 ? json("in-loop") : json(nullptr);
+    t["controller_compute_median_us"] = nullptr;
+    t["controller_compute_p99_us"] = measured(g.compute_p99_us);
+    t["controller_compute_mean_us"] = measured(g.compute_mean_us);
+    t["controller_compute_repetition_median_us"] = nullptr;
+    t["timed_calls_per_repetition"] = nullptr;
+    t["repetitions"] = nullptr;
+    t["timer_overhead_us"] = nullptr;
+  }
+  t["in_loop_mean_us"] = measured(g.compute_mean_us);
+  t["in_loop_p99_us"] = measured(g.compute_p99_us);
+  t["wall_time_mean_s"] = measured(g.wall_time_mean_s);
+  return t;
+}
+
 json SummaryToJson(const ExperimentPlan& plan, const ExperimentSummary& summary) {
   json out = json::object();
   out["name"] = plan.name;
@@ -741,9 +768,15 @@ json SummaryToJson(const ExperimentPlan& plan, const ExperimentSummary& summary)
     studies.push_back({{"name", s.name},
                        {"title", s.title},
                        {"scenarios", s.scenarios},
-                       {"controllers", s.controllers}});
+                       {"controllers", s.controllers},
+                       {"design", DesignToJson(s)},
+                       {"tuning", TuningToJson(s)},
+                       {"comparability", ComparabilityToJson(s)}});
   }
   out["studies"] = std::move(studies);
+  out["findings"] = FindingsToJson(summary.findings);
+  out["switching_gain_warnings"] = GainWarningsToJson(plan);
+  out["differences_from_paper"] = DifferencesFromPaperToJson(plan);
 
   const std::span<const MetricInfo> table = MetricTable();
   json groups = json::array();
@@ -756,9 +789,7 @@ json SummaryToJson(const ExperimentPlan& plan, const ExperimentSummary& summary)
     group["failure_rate"] = g.runs > 0 ? json(g.failure_rate) : json(nullptr);
     // Without a run the aggregates are placeholders (0), not measurements.
     const auto measured = [&](double v) { return g.runs > 0 ? json(v) : json(nullptr); };
-    group["timing"] = {{"controller_compute_mean_us", measured(g.compute_mean_us)},
-                       {"controller_compute_p99_us", measured(g.compute_p99_us)},
-                       {"wall_time_mean_s", measured(g.wall_time_mean_s)}};
+    group["timing"] = TimingJson(g, measured);
     json metrics = json::object();
     for (std::size_t row = 0; row < table.size(); ++row) {
       metrics[std::string(table[row].name)] = MetricJson(table[row], LookupMetric(g, row));
@@ -771,11 +802,14 @@ json SummaryToJson(const ExperimentPlan& plan, const ExperimentSummary& summary)
 }
 
 std::string FormatSummaryMarkdown(const ExperimentPlan& plan, const ExperimentSummary& summary) {
+  const json summary_json = SummaryToJson(plan, summary);
   std::string out;
   WriteHeader(out, plan, summary);
-  WriteStudies(out, plan, summary);
+  WriteStudies(out, plan, summary, &summary_json);
   WriteAppendix(out, plan, summary);
+  WriteFindingsAppendix(out, summary_json);
   WriteComparability(out, plan);
+  WriteDifferences(out, summary_json);
   return out;
 }
 
@@ -816,10 +850,10 @@ std::string CompactCells(const GroupSummary* g, std::size_t planned,
   const bool ran = g != nullptr && g->runs > 0;
   const std::string failure_rate =
       ran ? fmt::format("{} ({}/{})", Percent(g->failure_rate), g->failures, g->runs) : "—";
-  std::string cells =
-      fmt::format(" {} | {} | {} | {} | {} |", RunsCell(g, planned), failure_rate,
-                  MetricCell(g, "chattering_pct"), MetricCell(g, "control_energy_excess_pct"),
-                  MetricCell(g, "steady_state_error_m"));
+  std::string cells = fmt::format(" {} | {} | {} | {} | {} |", RunsCell(g, planned), failure_rate,
+                                  MetricCell(g, "chattering_tracking_pct"),
+                                  MetricCell(g, "control_energy_excess_tracking_pct"),
+                                  MetricCell(g, "steady_state_error_m"));
   if (baseline)
     cells += fmt::format(" {} |", DiffCell(g, baseline, controller, "steady_state_error_m"));
   return cells;

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "rotorlab/control/controller_registry.h"
+#include "rotorlab/report/findings_html.h"
 
 namespace rotorlab::report {
 namespace {
@@ -578,7 +579,20 @@ std::string FormatReportHtml(const Results& results, const FigurePlan& plan,
   };
 
   std::size_t studies_seen = 0;
+  bool findings_block = false;  // inside one of summary.md's findings blocks (findings_html.h)
   for (const Block& b : ParseMarkdown(r.summary_md)) {
+    // What the experiment shows, rendered from summary.json in place of its Markdown.
+    if (findings_block) {
+      findings_block = !(b.kind == Block::Kind::kParagraph && IsFindingsBlockEnd(b.text));
+      continue;
+    }
+    if (b.kind == Block::Kind::kParagraph) {
+      if (const std::optional<std::string> marker = FindingsMarker(b.text)) {
+        body += marker->empty() ? DifferencesFromPaperHtml(r) : StudyFindingsHtml(r, *marker);
+        findings_block = true;
+        continue;
+      }
+    }
     if (b.kind == Block::Kind::kH1) continue;  // the page header says it
     if (b.kind == Block::Kind::kH2) {
       close_section();
@@ -662,7 +676,7 @@ std::string FormatReportHtml(const Results& results, const FigurePlan& plan,
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
       "<title>rotorlab report: {}</title>\n<style>{}</style>\n</head>\n<body>\n",
-      EscapeHtml(r.summary.value("name", "experiment")), kCss);
+      EscapeHtml(r.summary.value("name", "experiment")), std::string(kCss) + std::string(FindingsCss()));
   page += Header(r);
   page += "<nav id=\"contents\">\n<h2>Contents</h2>\n<ol>\n";
   for (const auto& [id, title] : contents) {

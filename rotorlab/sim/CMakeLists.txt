@@ -1,3 +1,3 @@
 rotorlab_add_module(sim
-  SOURCES scenario.cc simulator.cc
+  SOURCES gain_check.cc scenario.cc simulator.cc
   DEPS core dynamics trajectory disturbance sensors estimation control)

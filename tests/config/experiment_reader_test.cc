@@ -346,7 +346,60 @@ std::vector<BadExperiment> BadExperiments() {
       {"study_unknown_key",
        kHead + "studies:\n  - {name: a, scenario: [s1-paper], controllers: [smc]}\n",
        "exp.yaml:3: studies[0].scenario: unknown key; valid keys in a study: name, title, "
-       "scenarios, controllers$"},
+       "scenarios, controllers, design, tuning$"},
+      {"design_not_full_factorial",
+       kHead + Lines({"studies:", "  - name: a", "    scenarios: [s1-paper]",
+                      "    controllers: [smc, fsmc, dlsdf]", "    design:",
+                      "      factors: [{name: law, levels: [sign, fuzzy]}, {name: obs, levels: "
+                      "[none, eso]}]",
+                      "      cells: {smc: [sign, none], fsmc: [fuzzy, none], dlsdf: [fuzzy, eso]}"}),
+       "exp.yaml:8: studies[0].design.cells: 3 cells for 4 combinations of levels: a design must be "
+       "a full factorial (every combination exactly once)$"},
+      {"design_unknown_level",
+       kHead + Lines({"studies:", "  - name: a", "    scenarios: [s1-paper]",
+                      "    controllers: [smc, fsmc]", "    design:",
+                      "      factors: [{name: law, levels: [sign, fuzzy]}]",
+                      "      cells: {smc: [sign], fsmc: [fuzy]}"}),
+       "exp.yaml:8: studies[0].design.cells.fsmc[0]: unknown level 'fuzy' of factor 'law'; levels: "
+       "sign, fuzzy$"},
+      {"design_same_cell_twice",
+       kHead + Lines({"studies:", "  - name: a", "    scenarios: [s1-paper]",
+                      "    controllers: [smc, fsmc]", "    design:",
+                      "      factors: [{name: law, levels: [sign, fuzzy]}]",
+                      "      cells: {smc: [sign], fsmc: [sign]}"}),
+       "exp.yaml:8: studies[0].design.cells.fsmc: cell 'fsmc' has the same levels as 'smc'$"},
+      {"design_gain_not_a_cell",
+       kHead + Lines({"studies:", "  - name: a", "    scenarios: [s1-paper]",
+                      "    controllers: [smc, fsmc]", "    design:",
+                      "      factors: [{name: law, levels: [sign, fuzzy]}]",
+                      "      cells: {smc: [sign], fsmc: [fuzzy]}", "      gain: {from: smc, to: pid}"}),
+       "exp.yaml:9: studies[0].design.gain.to: 'pid' is not a controller of this study; "
+       "controllers: smc, fsmc$"},
+      {"tuning_seed_not_held_out",
+       kHead + Lines({"seeds: [1, 2]", "studies:", "  - name: a", "    scenarios: [s1-paper]",
+                      "    controllers: [smc]", "    tuning:",
+                      "      {objective: mean(ise_pos), budget: 20, seeds: [2, 3], params: {smc: "
+                      "[controller.x.k=0.1:2]}}"}),
+       "exp.yaml:8: studies[0].tuning.seeds: training seed 2 is also a seed of the experiment; the "
+       "tuned controllers must be compared on held-out seeds$"},
+      {"tuning_bad_objective",
+       kHead + Lines({"studies:", "  - name: a", "    scenarios: [s1-paper]",
+                      "    controllers: [smc]", "    tuning:",
+                      "      {objective: mean(nope), budget: 20, seeds: [5], params: {smc: "
+                      "[controller.x.k=0.1:2]}}"}),
+       "exp.yaml:7: studies[0].tuning.objective: "},
+      {"tuning_key_refused",
+       kHead + Lines({"studies:", "  - name: a", "    scenarios: [s1-paper]",
+                      "    controllers: [smc]", "    tuning:",
+                      "      {objective: mean(ise_pos), budget: 20, seeds: [5], params: {smc: "
+                      "[controller.x.lambda=0:2]}}"}),
+       "exp.yaml:7: studies[0].tuning.params.smc: controller.x.lambda at its lower bound: "},
+      {"tuning_budget_too_small",
+       kHead + Lines({"studies:", "  - name: a", "    scenarios: [s1-paper]",
+                      "    controllers: [smc]", "    tuning:",
+                      "      {objective: mean(ise_pos), budget: 2, seeds: [5], params: {smc: "
+                      "[controller.x.k=0.1:2]}}"}),
+       "exp.yaml:7: studies[0].tuning.budget: 2 is below the "},
       {"study_missing_controllers", kHead + "studies:\n  - {name: a, scenarios: [s1-paper]}\n",
        "exp.yaml:3: studies[0]: missing required key 'controllers'$"},
       {"baseline_not_a_label",
@@ -557,9 +610,13 @@ TEST(ReproduceExperiment, LoadsWithTheStudiesOfTheSpec) {
 
   std::vector<std::string> names;
   for (const auto& study : plan.studies) names.push_back(study.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"paper-comparison", "paper-mode", "trajectories",
-                                             "transient", "robustness", "ablations", "baselines"}));
-  // Groups: 3 + (3 - dlsdf shared) + 2x3 + 3 + 4x3 + (7 - dlsdf) + (10 - dlsdf).
+  EXPECT_EQ(names, (std::vector<std::string>{"paper-comparison", "fair-comparison",
+                                             "tuned-comparison", "paper-mode", "trajectories",
+                                             "transient", "robustness", "ablations",
+                                             "dlsdf-variants", "sensing", "airframe",
+                                             "baselines"}));
+  // Groups: 3 + 2 (smc-do, fsmc-do) + 5 tuned + 2 paper mode + 2x3 + 3 + 4x3 + 1 (dlsdf-no-do)
+  // + 3 dlsdf variants + 2 point-sampling + 3 realistic + 9 baselines.
   std::set<std::pair<std::string, std::string>> implied;
   std::size_t listed = 0;
   for (const auto& study : plan.studies) {
@@ -570,8 +627,8 @@ TEST(ReproduceExperiment, LoadsWithTheStudiesOfTheSpec) {
     }
     listed += study.groups.size();
   }
-  EXPECT_EQ(implied.size(), 41u);
-  EXPECT_EQ(listed, 44u);  // S1 x dlsdf is listed by four studies
+  EXPECT_EQ(implied.size(), 51u);
+  EXPECT_EQ(listed, 67u);  // S1 x dlsdf, smc, fsmc, ... are listed by several studies
   EXPECT_EQ(plan.groups.size(), implied.size());
   ASSERT_EQ(plan.runs.size(), plan.groups.size() * 10);
 
@@ -613,6 +670,66 @@ TEST(ReproduceExperiment, VariantsResolveToWhatTheirLabelsSay) {
   EXPECT_EQ(DumpScenarioYaml(params("s1-paper", "dlsdf-adapt")),
             ResolvedText("s1-paper", {"controller={name: dlsdf}",
                                       "controller.adaptation.enabled=true", "seed=1"}));
+}
+
+TEST(ReproduceExperiment, DesignsTuningAndComparability) {
+  const ExperimentPlan plan = LoadBuiltinExperiment("reproduce");
+  const auto study = [&](std::string_view name) -> const ExperimentStudy& {
+    for (const ExperimentStudy& s : plan.studies) {
+      if (s.name == name) return s;
+    }
+    ADD_FAILURE() << name;
+    return plan.studies.front();
+  };
+  // The ablations are the 3 x 2 design reaching law x observer, all six cells.
+  const ExperimentStudy& ablations = study("ablations");
+  ASSERT_TRUE(ablations.design);
+  EXPECT_EQ(ablations.design->factors.size(), 2u);
+  EXPECT_EQ(ablations.design->factors[0].levels,
+            (std::vector<std::string>{"sign", "7x7", "single-dimension"}));
+  EXPECT_EQ(ablations.design->cells.size(), 6u);
+  EXPECT_EQ(ablations.design->gain_from, "smc");
+  EXPECT_EQ(ablations.design->gain_to, "dlsdf");
+  // The paper comparison differs in the effective observer, which its keys alone do not show.
+  const auto row = [&](const ExperimentStudy& s, std::string_view key) -> const ComparabilityRow* {
+    for (const ComparabilityRow& r : s.comparability) {
+      if (r.key == key) return &r;
+    }
+    return nullptr;
+  };
+  const ComparabilityRow* observer = row(study("paper-comparison"), "effective.observer");
+  ASSERT_NE(observer, nullptr);
+  EXPECT_EQ(observer->values[0], "none");
+  EXPECT_EQ(observer->values[2], "eso");
+  EXPECT_EQ(row(study("paper-comparison"), "estimation.observer.kind"), nullptr);  // all preset
+  EXPECT_EQ(row(study("fair-comparison"), "effective.observer"), nullptr);          // all eso
+  EXPECT_NE(row(study("sensing"), "sensors.accel_averaging"), nullptr);
+  EXPECT_NE(row(study("airframe"), "airframe.thrust_coeff"), nullptr);
+  // The tuned study: five labels, the same objective and budget, training seeds held out.
+  const ExperimentStudy& tuned = study("tuned-comparison");
+  ASSERT_TRUE(tuned.tuning);
+  EXPECT_EQ(tuned.tuning->controllers.size(), 5u);
+  for (const std::uint64_t seed : tuned.tuning->seeds) {
+    EXPECT_EQ(std::count(plan.seeds.begin(), plan.seeds.end(), seed), 0) << seed;
+  }
+  for (const TunedController& c : tuned.tuning->controllers) {
+    EXPECT_EQ(c.params.size(), 6u) << c.label;
+    EXPECT_EQ(c.start.size(), 6u) << c.label;
+  }
+}
+
+TEST(ExperimentReader, ATuningSpecChangesTheConfigHash) {
+  const std::string base = Lines({"name: e", "seeds: [1]", "studies:", "  - name: a",
+                                  "    scenarios: [s1-paper]", "    controllers: [smc]"});
+  const std::string tuned = base + Lines({"    tuning:",
+                                          "      {objective: mean(ise_pos), budget: 20, seeds: "
+                                          "[5], params: {smc: [controller.x.k=0.1:2]}}"});
+  const ExperimentPlan a = ParseExperiment(base, "exp.yaml", ".");
+  const ExperimentPlan b = ParseExperiment(tuned, "exp.yaml", ".");
+  EXPECT_NE(a.config_hash, b.config_hash);
+  ASSERT_TRUE(b.studies[0].tuning);
+  EXPECT_EQ(b.studies[0].tuning->controllers[0].start, (std::vector<double>{0.5}));
+  EXPECT_EQ(b.studies[0].tuning->method, "pio");
 }
 
 TEST(ReproduceExperiment, SeedCountReplacesTheSeeds) {

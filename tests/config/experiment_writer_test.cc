@@ -131,7 +131,7 @@ Fixture MakeFixture() {
   const std::vector<std::string> controllers = {"C-SMC", "C-FSMC", "C-DLSDF", "C-X"};
   for (const auto& c : controllers) f.plan.groups.push_back({"S1", c});
   f.plan.studies.push_back(
-      {"paper-comparison", "Paper comparison on S1", {"S1"}, controllers, {0, 1, 2, 3}});
+      {"paper-comparison", "Paper comparison on S1", {"S1"}, controllers, {0, 1, 2, 3}, {}, {}, {}});
 
   f.summary.baseline = "C-SMC";
   f.summary.runs_planned = 12;
@@ -140,50 +140,50 @@ Fixture MakeFixture() {
   GroupSummary smc = MakeGroup("S1", "C-SMC", 3);
   M(smc, "deviation_count").stats = Stats(3, 1, 1, 1, 1);
   M(smc, "remains_deviated").stats = Stats(3, 0, 0, 0, 0);
-  M(smc, "chattering_pct").stats = Stats(3, 7.4, 7.2, 7.6, 7.6);
+  M(smc, "chattering_tracking_pct").stats = Stats(3, 7.4, 7.2, 7.6, 7.6);
   M(smc, "steady_state_error_m").stats = Stats(3, 0.115, 0.105, 0.125, 0.12);
   M(smc, "settling_time_s").undefined = 3;  // with noise: never settles
   M(smc, "overshoot_pct").stats = Stats(3, 2, 1, 3, 3);
   M(smc, "pe_delay_s").stats = Stats(3, 0.05, 0.04, 0.06, 0.06);
-  M(smc, "control_energy_excess_pct").stats = Stats(3, 8.6, 8.2, 9.0, 9.0);
+  M(smc, "control_energy_excess_tracking_pct").stats = Stats(3, 8.6, 8.2, 9.0, 9.0);
 
   GroupSummary fsmc = MakeGroup("S1", "C-FSMC", 3);
   M(fsmc, "deviation_count").stats = Stats(3, 1, 1, 1, 1);
   M(fsmc, "remains_deviated").stats = Stats(3, 1, 1, 1, 1);
-  M(fsmc, "chattering_pct").stats = Stats(3, 0.49, 0.47, 0.51, 0.51);
+  M(fsmc, "chattering_tracking_pct").stats = Stats(3, 0.49, 0.47, 0.51, 0.51);
   M(fsmc, "steady_state_error_m").stats = Stats(3, 0.287, 0.277, 0.297, 0.3);
   M(fsmc, "settling_time_s").stats = Stats(2, 5, 4, 6, 6);  // settles in 2 of 3 runs
   M(fsmc, "settling_time_s").undefined = 1;
   M(fsmc, "overshoot_pct").stats = Stats(3, 12, 11, 13, 13);
   M(fsmc, "pe_delay_s").stats = Stats(3, 0.05, 0.04, 0.06, 0.06);
-  M(fsmc, "control_energy_excess_pct").stats = Stats(3, 7.3, 7.1, 7.5, 7.5);
+  M(fsmc, "control_energy_excess_tracking_pct").stats = Stats(3, 7.3, 7.1, 7.5, 7.5);
   M(fsmc, "steady_state_error_m").vs_baseline = PairedComparison{3, 0.172, 0.01, 0.15, 0.19, 0.0};
-  M(fsmc, "chattering_pct").vs_baseline = PairedComparison{3, -6.91, 0.1, -7.2, -6.62, 1.0};
+  M(fsmc, "chattering_tracking_pct").vs_baseline = PairedComparison{3, -6.91, 0.1, -7.2, -6.62, 1.0};
 
   GroupSummary dlsdf = MakeGroup("S1", "C-DLSDF", 3);
   M(dlsdf, "deviation_count").stats = Stats(3, 0, 0, 0, 0);
   M(dlsdf, "remains_deviated").stats = Stats(3, 0, 0, 0, 0);
-  M(dlsdf, "chattering_pct").stats = Stats(3, 0.65, 0.6, 0.7, 0.7);
+  M(dlsdf, "chattering_tracking_pct").stats = Stats(3, 0.65, 0.6, 0.7, 0.7);
   M(dlsdf, "steady_state_error_m").stats = Stats(3, 0.062, 0.052, 0.072, 0.07);
   M(dlsdf, "settling_time_s").stats = Stats(3, 4, 3.5, 4.5, 4.5);
   // overshoot_pct undefined in every run (initial errors below the threshold): n/a.
   M(dlsdf, "overshoot_pct").undefined = 3;
   M(dlsdf, "pe_delay_s").stats = Stats(3, 0.05, 0.04, 0.06, 0.06);
-  M(dlsdf, "control_energy_excess_pct").stats = Stats(3, 7.4, 7.0, 7.8, 7.8);
+  M(dlsdf, "control_energy_excess_tracking_pct").stats = Stats(3, 7.4, 7.0, 7.8, 7.8);
   M(dlsdf, "steady_state_error_m").vs_baseline =
       PairedComparison{3, -0.053, 0.003, -0.06, -0.046, 1.0};
-  M(dlsdf, "chattering_pct").vs_baseline = PairedComparison{3, -6.75, 0.1, -7.0, -6.5, 1.0};
+  M(dlsdf, "chattering_tracking_pct").vs_baseline = PairedComparison{3, -6.75, 0.1, -7.0, -6.5, 1.0};
 
   // One of three runs diverged: the two completed runs look perfect.
   GroupSummary x = MakeGroup("S1", "C-X", 3, 1);
   M(x, "deviation_count").stats = Stats(2, 0, 0, 0, 0);
   M(x, "remains_deviated").stats = Stats(2, 0, 0, 0, 0);
-  M(x, "chattering_pct").stats = Stats(2, 0.5, 0.4, 0.6, 0.6);
+  M(x, "chattering_tracking_pct").stats = Stats(2, 0.5, 0.4, 0.6, 0.6);
   M(x, "steady_state_error_m").stats = Stats(2, 0.05, 0.04, 0.06, 0.06);
   M(x, "settling_time_s").stats = Stats(2, 3, 2, 4, 4);
   M(x, "overshoot_pct").stats = Stats(2, 1, 0, 2, 2);
   M(x, "pe_delay_s").stats = Stats(2, 0.05, 0.04, 0.06, 0.06);
-  M(x, "control_energy_excess_pct").stats = Stats(2, 5, 4, 6, 6);
+  M(x, "control_energy_excess_tracking_pct").stats = Stats(2, 5, 4, 6, 6);
   // Only one seed pairs (the diverged run's seed is skipped): no interval.
   M(x, "steady_state_error_m").vs_baseline = PairedComparison{1, -0.065, 0.0, {}, {}, 1.0};
 
@@ -385,9 +385,10 @@ TEST(SummaryJson, KeysAndValuesOfAHandBuiltSummary) {
   f.summary.runs_done = 9;
   const json j = SummaryToJson(f.plan, f.summary);
 
-  EXPECT_EQ(Keys(j),
-            (std::set<std::string>{"name", "description", "config_hash", "seeds", "baseline",
-                                   "runs_planned", "runs_done", "complete", "studies", "groups"}));
+  EXPECT_EQ(Keys(j), (std::set<std::string>{"name", "description", "config_hash", "seeds",
+                                            "baseline", "runs_planned", "runs_done", "complete",
+                                            "studies", "groups", "findings",
+                                            "switching_gain_warnings", "differences_from_paper"}));
   EXPECT_EQ(j["name"], "paper-s1");
   EXPECT_EQ(j["seeds"].dump(), "[1,2,3]");
   EXPECT_EQ(j["baseline"], "C-SMC");
@@ -395,8 +396,9 @@ TEST(SummaryJson, KeysAndValuesOfAHandBuiltSummary) {
   EXPECT_EQ(j["runs_done"], 9);
   EXPECT_EQ(j["complete"], false);
   EXPECT_EQ(j["studies"].dump(),
-            R"([{"controllers":["C-SMC","C-FSMC","C-DLSDF","C-X"],"name":"paper-comparison",)"
-            R"("scenarios":["S1"],"title":"Paper comparison on S1"}])");
+            R"([{"comparability":{},"controllers":["C-SMC","C-FSMC","C-DLSDF","C-X"],)"
+            R"("design":null,"name":"paper-comparison","scenarios":["S1"],)"
+            R"("title":"Paper comparison on S1","tuning":null}])");
 
   ASSERT_EQ(j["groups"].size(), 5u);
   const json& x = j["groups"][3];
@@ -405,8 +407,13 @@ TEST(SummaryJson, KeysAndValuesOfAHandBuiltSummary) {
   EXPECT_EQ(x["controller"], "C-X");
   EXPECT_EQ(x["failures"], 1);
   EXPECT_EQ(x["failure_rate"].get<double>(), 1.0 / 3.0);
-  EXPECT_EQ(x["timing"].dump(), R"({"controller_compute_mean_us":1.234,)"
-                                R"("controller_compute_p99_us":5.6,"wall_time_mean_s":2.5})");
+  // Without a timing pass: the in-loop numbers, no median.
+  EXPECT_EQ(x["timing"].dump(),
+            R"({"controller_compute_mean_us":1.234,"controller_compute_median_us":null,)"
+            R"("controller_compute_p99_us":5.6,"controller_compute_repetition_median_us":null,)"
+            R"("in_loop_mean_us":1.234,"in_loop_p99_us":5.6,"method":"in-loop",)"
+            R"("repetitions":null,"timed_calls_per_repetition":null,"timer_overhead_us":null,)"
+            R"("wall_time_mean_s":2.5})");
   EXPECT_EQ(x["metrics"].size(), MetricTable().size());
   EXPECT_EQ(x["metrics"]["steady_state_error_m"].dump(),
             R"({"better":"lower","ci95":[0.04,0.06],"cvar90":0.06,"max":0.06,"mean":0.05,)"
@@ -456,17 +463,18 @@ TEST(SummaryMarkdown, Table6RowsPerController) {
       HasLine(md, "**Table 6 style** (the paper's summary table, with this project's metrics):"));
   EXPECT_TRUE(HasLine(md,
                       "| controller | runs | failure rate | execution time (µs per call) | "
-                      "chattering (%) | control input energy (%) | steady-state error (m) |"));
+                      "chattering (%) | control input energy (%) | tracking RMSE (m) | "
+                      "steady-state error (m) |"));
   EXPECT_TRUE(HasLine(md,
-                      "| `C-SMC` | 3 | 0 % (0/3) | 1.23 (p99 5.60) | 7.40 ± 0.20 | 8.60 ± 0.40 | "
-                      "0.115 ± 0.010 |"))
+                      "| `C-SMC` | 3 | 0 % (0/3) | 1.23 (in-loop mean; p99 5.60) | 7.40 ± 0.20 | "
+                      "8.60 ± 0.40 | n/a | 0.115 ± 0.010 |"))
       << md;
   EXPECT_TRUE(HasLine(md,
-                      "| `C-DLSDF` | 3 | 0 % (0/3) | 1.23 (p99 5.60) | 0.650 ± 0.050 | "
-                      "7.40 ± 0.40 | 0.062 ± 0.010 |"));
+                      "| `C-DLSDF` | 3 | 0 % (0/3) | 1.23 (in-loop mean; p99 5.60) | 0.650 ± 0.050 | "
+                      "7.40 ± 0.40 | n/a | 0.062 ± 0.010 |"));
   EXPECT_TRUE(HasLine(md,
-                      "| `C-X` | 3 | 33.3 % (1/3) | 1.23 (p99 5.60) | 0.50 ± 0.10 | 5.0 ± 1.0 | "
-                      "0.050 ± 0.010 |"));
+                      "| `C-X` | 3 | 33.3 % (1/3) | 1.23 (in-loop mean; p99 5.60) | 0.50 ± 0.10 | "
+                      "5.0 ± 1.0 | n/a | 0.050 ± 0.010 |"));
   EXPECT_NE(md.find("depends on the machine"), std::string::npos);
 }
 
@@ -482,7 +490,7 @@ TEST(SummaryMarkdown, Table2DecisionsPerController) {
       "PASS | FAIL |",
       "| Returns after a deviation | `remains_deviated` = 0 in every run | PASS | FAIL | PASS | "
       "FAIL |",
-      "| Chattering below 1 % | mean `chattering_pct` < 1 | FAIL | PASS | PASS | PASS |",
+      "| Chattering below 1 % | mean `chattering_tracking_pct` < 1 | FAIL | PASS | PASS | PASS |",
       "| Steady-state error below 0.1 m | mean `steady_state_error_m` < 0.1 | FAIL | FAIL | PASS | "
       "PASS |",
       "| Settling within 10 s | `settling_time_s` defined and < 10 in every run (n/a when never "
@@ -491,8 +499,8 @@ TEST(SummaryMarkdown, Table2DecisionsPerController) {
       "n/a | FAIL |",
       "| Estimation delay below 0.1 s | `pe_delay_s` < 0.1 in every run where defined | PASS | "
       "PASS | PASS | FAIL |",
-      "| Control energy within 10 % of the ideal | mean `control_energy_excess_pct` < 10 | PASS | "
-      "PASS | PASS | PASS |",
+      "| Control energy within 10 % of the ideal | mean `control_energy_excess_tracking_pct` < 10 | "
+      "PASS | PASS | PASS | PASS |",
   };
   const std::vector<std::string> lines = Lines(md);
   auto start = std::find(lines.begin(), lines.end(), expected[0]);

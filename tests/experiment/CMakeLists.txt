@@ -1,7 +1,8 @@
 # Scoring a scenario's run (the metric context), statistics across seeds, the experiment summary,
 # and sweeps (issue 7: grid parsing and expansion, shard slicing, merge checks, per-point stats).
 rotorlab_add_test(test_experiment
-                  SOURCES run_scoring_test.cc statistics_test.cc summary_test.cc sweep_test.cc
+                  SOURCES findings_test.cc run_scoring_test.cc statistics_test.cc summary_test.cc
+                          sweep_test.cc
                   DEPS experiment LABELS unit)
 # The result files of a sweep (io): metrics.csv columns, plan.json, summary.json/md, their docs.
 rotorlab_add_test(test_sweep_output SOURCES sweep_output_test.cc DEPS io LABELS unit EDGE)

@@ -1,5 +1,7 @@
 #include "rotorlab/sim/scenario.h"
 
+#include "rotorlab/sim/gain_check.h"
+
 #include <gtest/gtest.h>
 
 namespace rotorlab {
@@ -44,6 +46,57 @@ TEST(ScenarioParams, SectionsArePrefixed) {
   EXPECT_TRUE(HasKey(issues, "airframe.mass_kg"));
   EXPECT_TRUE(HasKey(issues, "horizon_s"));
   EXPECT_TRUE(HasKey(issues, "disturbances[0].rotor"));
+}
+
+}  // namespace
+}  // namespace rotorlab
+
+namespace rotorlab {
+namespace {
+
+ScenarioParams SlidingOnD1(ReachingLaw law) {
+  ScenarioParams s;
+  SlidingModeParams c;
+  c.reaching = law;
+  s.controller = c;
+  s.disturbances = {PaperRandomParams{}};
+  return s;
+}
+
+TEST(SwitchingGain, D1BoundIsMeanPlusThreeSigmaPerAxis) {
+  ScenarioParams s = SlidingOnD1(ReachingLaw::kSign);
+  const std::vector<GainShortfall> g = SwitchingGainShortfalls(s);
+  ASSERT_EQ(g.size(), 3u);
+  EXPECT_EQ(g[0].gain_key, "controller.x.k");
+  EXPECT_DOUBLE_EQ(g[0].bound, 0.5 + 3 * 0.4);
+  EXPECT_DOUBLE_EQ(g[1].bound, 0.4 + 3 * 0.4);
+  EXPECT_DOUBLE_EQ(g[2].bound, 0.6 + 3 * 0.4);
+  EXPECT_DOUBLE_EQ(g[2].gain, 0.5);
+  EXPECT_FALSE(g[0].observer);  // smc's preset: no observer
+  EXPECT_NE(FormatShortfall(g[0]).find("1.7 m/s^2"), std::string::npos);
+  // A gain at the bound is no shortfall; the observer is reported when one runs.
+  auto& c = std::get<SlidingModeParams>(s.controller);
+  c.x.k = 1.8;
+  s.estimation.observer.kind = ObserverChoice::kEso;
+  const std::vector<GainShortfall> h = SwitchingGainShortfalls(s);
+  ASSERT_EQ(h.size(), 2u);
+  EXPECT_EQ(h[0].channel, "y");
+  EXPECT_TRUE(h[0].observer);
+}
+
+TEST(SwitchingGain, OtherDisturbancesAndControllers) {
+  ScenarioParams s = SlidingOnD1(ReachingLaw::kSignedDistance);
+  s.disturbances = {PayloadParams{}};
+  const std::vector<GainShortfall> payload = SwitchingGainShortfalls(s);
+  // g dm / (m + dm) = 9.81 x 0.2 / 2.95 = 0.665 > 0.5 in z only.
+  ASSERT_EQ(payload.size(), 1u);
+  EXPECT_EQ(payload[0].channel, "z");
+  EXPECT_NEAR(payload[0].bound, 9.81 * 0.2 / 2.95, 1e-12);
+  s.disturbances.clear();
+  EXPECT_TRUE(SwitchingGainShortfalls(s).empty());  // no disturbance, no bound
+  s.disturbances = {PaperRandomParams{}};
+  s.controller = PidParams{};
+  EXPECT_TRUE(SwitchingGainShortfalls(s).empty());  // no switching gain
 }
 
 }  // namespace

@@ -1,0 +1,135 @@
+#include "rotorlab/config/comparability.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "rotorlab/config/scenario_reader.h"
+#include "rotorlab/estimation/estimation_params.h"
+
+namespace rotorlab {
+namespace {
+
+void Flatten(const YAML::Node& node, const std::string& key,
+             std::map<std::string, std::string>& out) {
+  if (node.IsMap()) {
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string name = it->first.Scalar();
+      Flatten(it->second, key.empty() ? name : key + "." + name, out);
+    }
+  } else if (node.IsSequence()) {
+    bool scalars = true;
+    for (const YAML::Node& item : node) scalars = scalars && item.IsScalar();
+    if (scalars) {
+      std::string text = "[";
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        text += fmt::format("{}{}", i > 0 ? ", " : "", node[i].Scalar());
+      }
+      out[key] = text + "]";
+    } else {
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        Flatten(node[i], fmt::format("{}[{}]", key, i), out);
+      }
+    }
+  } else if (node.IsNull()) {
+    out[key] = "null";
+  } else {
+    out[key] = node.Scalar();
+  }
+}
+
+}  // namespace
+
+std::map<std::string, std::string> FlattenScenario(const ScenarioParams& scenario) {
+  std::map<std::string, std::string> out;
+  Flatten(YAML::Load(DumpScenarioYaml(scenario)), "", out);
+  out.erase("seed");
+  const ResolvedEstimation e = ResolveEstimation(scenario);
+  out["effective.observer"] = std::string(ObserverKindName(e.observer.kind));
+  out["effective.state_source"] = std::string(StateSourceName(e.state_source));
+  out["effective.motor_lag"] = e.plant_motor_lag ? "true" : "false";
+  out["effective.motor_model"] = e.motor_model ? "true" : "false";
+  return out;
+}
+
+std::optional<double> ScenarioNumberAt(const std::string& yaml, const std::string& key) {
+  YAML::Node node = YAML::Load(yaml);
+  std::size_t start = 0;
+  while (start <= key.size()) {
+    std::size_t end = key.find_first_of(".[", start);
+    if (end == std::string::npos) end = key.size();
+    std::string part = key.substr(start, end - start);
+    if (!part.empty() && part.back() == ']') part.pop_back();
+    if (!part.empty()) {
+      const bool index =
+          std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; });
+      if (index && node.IsSequence()) {
+        const std::size_t i = std::stoul(part);
+        if (i >= node.size()) return std::nullopt;
+        node = node[i];
+      } else if (node.IsMap() && node[part]) {
+        node = node[part];
+      } else {
+        return std::nullopt;
+      }
+    }
+    start = end + 1;
+  }
+  if (!node.IsScalar()) return std::nullopt;
+  try {
+    return node.as<double>();
+  } catch (const YAML::Exception&) {
+    return std::nullopt;
+  }
+}
+
+void FillComparability(ExperimentPlan& plan) {
+  // The first run of each group stands for it: the runs of a group differ in their seed only.
+  std::vector<const ScenarioParams*> first(plan.groups.size(), nullptr);
+  const std::size_t seeds = plan.seeds.size();
+  for (std::size_t g = 0; g < plan.groups.size(); ++g) {
+    if (g * seeds < plan.runs.size()) first[g] = &plan.runs[g * seeds].params;
+  }
+  std::map<std::size_t, std::map<std::string, std::string>> flat;
+  const auto flat_of = [&](std::size_t g) -> const std::map<std::string, std::string>& {
+    auto it = flat.find(g);
+    if (it == flat.end()) it = flat.emplace(g, FlattenScenario(*first[g])).first;
+    return it->second;
+  };
+  for (ExperimentStudy& study : plan.studies) {
+    study.comparability.clear();
+    const std::size_t nc = study.controllers.size();
+    std::map<std::string, std::vector<std::optional<std::string>>> rows;
+    for (std::size_t si = 0; si < study.scenarios.size(); ++si) {
+      bool complete = true;
+      for (std::size_t c = 0; c < nc; ++c) {
+        const std::size_t g = study.groups.at(si * nc + c);
+        complete = complete && first[g] != nullptr;
+      }
+      if (!complete || nc < 2) continue;
+      std::set<std::string> keys;
+      for (std::size_t c = 0; c < nc; ++c) {
+        for (const auto& [k, v] : flat_of(study.groups[si * nc + c])) keys.insert(k);
+      }
+      for (const std::string& k : keys) {
+        if (rows.contains(k)) continue;
+        std::vector<std::optional<std::string>> values;
+        for (std::size_t c = 0; c < nc; ++c) {
+          const auto& f = flat_of(study.groups[si * nc + c]);
+          const auto it = f.find(k);
+          values.push_back(it == f.end() ? std::nullopt : std::optional<std::string>(it->second));
+        }
+        bool differ = false;
+        for (const auto& v : values) differ = differ || v != values.front();
+        if (differ) rows.emplace(k, std::move(values));
+      }
+    }
+    for (auto& [k, v] : rows) study.comparability.push_back(ComparabilityRow{k, std::move(v)});
+  }
+}
+
+}  // namespace rotorlab
