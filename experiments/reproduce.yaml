@@ -1,10 +1,10 @@
-# reproduce: the paper's experiments (spec §15-§16), as `rotorlab experiment reproduce` runs them.
+# reproduce: the paper's experiments (docs/model.md §15-§16), as `rotorlab experiment reproduce` runs them.
 # Format: docs/experiment-format.md. Every study runs on the same ten seeds, and every controller of
 # a (scenario, seed) sees the identical disturbance and noise realisation, so the report's paired
 # differences against the baseline (C-SMC, the paper's reference) are differences of controllers
 # alone. A group that several studies list (S1 x dlsdf, say) runs once.
 name: reproduce
-description: "The paper's comparison, its robustness runs and the ablations (spec 15-16)"
+description: "The paper's comparison, its robustness runs and the ablations (docs/model.md §15–§16)"
 seeds: {first: 1, count: 10}
 baseline: smc
 
@@ -63,11 +63,11 @@ studies:
                     controller.position_p.2=0.3:3, controller.velocity_p.0=0.5:8,
                     controller.velocity_p.1=0.5:8, controller.velocity_p.2=0.5:8]
 
-  # Spec §15.2 "paper mode": one reading of the paper's comparison (Q1), with C-SMC and C-FSMC on
+  # docs/model.md §15.2 "paper mode": one reading of the paper's comparison (Q1), with C-SMC and C-FSMC on
   # the true state and without motor lag. Paper mode leaves dlsdf alone, so its group is the one of
   # paper-comparison.
   - name: paper-mode
-    title: "S1 in paper mode: SMC and FSMC on true states without motor lag (spec 15.2, Q1)"
+    title: "S1 in paper mode: SMC and FSMC on true states without motor lag (docs/model.md §15.2, Q1)"
     scenarios: [s1-paper]
     controllers:
       - smc
@@ -76,23 +76,23 @@ studies:
       - {label: fsmc-paper, controller: fsmc, set: [paper_mode=true]}
       - dlsdf
 
-  # Spec §15.1 S5-S6, §16.2 "the same ordering every time": the ranking must not be an artefact of
+  # docs/model.md §15.1 S5-S6, §16.2 "the same ordering every time": the ranking must not be an artefact of
   # the helix.
   - name: trajectories
-    title: "S5 circle and S6 diamond with the D1 disturbance (spec 15.1)"
+    title: "S5 circle and S6 diamond with the D1 disturbance (docs/model.md §15.1)"
     scenarios: [s5-circle, s6-diamond]
     controllers: [smc, fsmc, dlsdf]
 
-  # Spec §15.1 S7, §16.2: settling time and overshoot of a step, noise-free (the scenario turns the
+  # docs/model.md §15.1 S7, §16.2: settling time and overshoot of a step, noise-free (the scenario turns the
   # sensor noise off).
   - name: transient
-    title: "S7 step: settling time and overshoot, noise-free (spec 15.1, 16.2)"
+    title: "S7 step: settling time and overshoot, noise-free (docs/model.md §15.1, 16.2)"
     scenarios: [s7-step]
     controllers: [smc, fsmc, dlsdf]
 
-  # Spec §15.1, §16.2 "Other runs": the strong D1 bias, wind with a gust, a payload, a rotor loss.
+  # docs/model.md §15.1, §16.2 "Other runs": the strong D1 bias, wind with a gust, a payload, a rotor loss.
   - name: robustness
-    title: "S1-strong, S2 wind, S3 payload, S4 rotor loss (spec 15.1, 16.2)"
+    title: "S1-strong, S2 wind, S3 payload, S4 rotor loss (docs/model.md §15.1, 16.2)"
     scenarios: [s1-strong, s2-wind, s3-payload, s4-rotor-loss]
     controllers: [smc, fsmc, dlsdf]
 

@@ -1,8 +1,8 @@
-# S1 paper (spec §15.1): the paper's experiment. Helix, and from t = 25 s the D1 "paper random"
+# S1 paper (docs/model.md §15.1): the paper's experiment. Helix, and from t = 25 s the D1 "paper random"
 # disturbance: a_d = mu + n(t), n Gaussian (sigma 0.4 m/s^2) held 0.1 s and low-passed (tau 0.3 s),
-# applied as a force m a_d on x, y and z (spec §13). Format: docs/scenario-format.md.
+# applied as a force m a_d on x, y and z (docs/model.md §13). Format: docs/scenario-format.md.
 name: s1-paper
-description: "Helix with the D1 paper-random disturbance from 25 s (spec 15.1 S1)"
+description: "Helix with the D1 paper-random disturbance from 25 s (docs/model.md §15.1 S1)"
 seed: 1
 horizon_s: 100
 airframe: paper

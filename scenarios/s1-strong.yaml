@@ -1,8 +1,8 @@
-# S1-strong (spec §15.1): S1 with D1-strong, mu = (1.5, -1.5, -2.0) m/s^2 and sigma = 1.0 m/s^2
+# S1-strong (docs/model.md §15.1): S1 with D1-strong, mu = (1.5, -1.5, -2.0) m/s^2 and sigma = 1.0 m/s^2
 # from 25 s (the defaults of type paper_random_strong). Without a disturbance observer no controller
-# rejects this bias (spec §16.2). Format: docs/scenario-format.md.
+# rejects this bias (docs/model.md §16.2). Format: docs/scenario-format.md.
 name: s1-strong
-description: "Helix with the D1-strong disturbance from 25 s (spec 15.1 S1-strong)"
+description: "Helix with the D1-strong disturbance from 25 s (docs/model.md §15.1 S1-strong)"
 seed: 1
 horizon_s: 100
 airframe: paper

@@ -1,8 +1,8 @@
-# S3 payload (spec §15.1, D3 of §13): 0.2 kg is added to the vehicle at 40 s and kept to the end.
+# S3 payload (docs/model.md §15.1, D3 of §13): 0.2 kg is added to the vehicle at 40 s and kept to the end.
 # The controller keeps the nominal mass, so it sees d_z = -g dm/m = -0.7135 m/s^2 in hover.
 # Format: docs/scenario-format.md.
 name: s3-payload
-description: "Helix, 0.2 kg payload picked up at 40 s (spec 15.1 S3)"
+description: "Helix, 0.2 kg payload picked up at 40 s (docs/model.md §15.1 S3)"
 seed: 1
 horizon_s: 100
 airframe: paper

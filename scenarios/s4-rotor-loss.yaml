@@ -1,7 +1,7 @@
-# S4 rotor loss (spec §15.1, D4 of §13): rotor 1 (+x_B) keeps 80 % of its thrust and drag from
+# S4 rotor loss (docs/model.md §15.1, D4 of §13): rotor 1 (+x_B) keeps 80 % of its thrust and drag from
 # 50 s on. Format: docs/scenario-format.md.
 name: s4-rotor-loss
-description: "Helix, rotor 1 effectiveness 0.8 from 50 s (spec 15.1 S4)"
+description: "Helix, rotor 1 effectiveness 0.8 from 50 s (docs/model.md §15.1 S4)"
 seed: 1
 horizon_s: 100
 airframe: paper

@@ -1,7 +1,7 @@
-# S5 circle (spec §15.1): a horizontal circle (r = 2 m at 1 m, 25 s per lap) with the D1
+# S5 circle (docs/model.md §15.1): a horizontal circle (r = 2 m at 1 m, 25 s per lap) with the D1
 # paper-random disturbance from 25 s. Format: docs/scenario-format.md.
 name: s5-circle
-description: "Circle with the D1 paper-random disturbance from 25 s (spec 15.1 S5)"
+description: "Circle with the D1 paper-random disturbance from 25 s (docs/model.md §15.1 S5)"
 seed: 1
 horizon_s: 100
 airframe: paper

@@ -1,7 +1,7 @@
-# S6 diamond (spec §15.1, §4.3): vertices (+-2, 0, 1), (0, +-2, 1), 5 s per edge with septic
+# S6 diamond (docs/model.md §15.1, §4.3): vertices (+-2, 0, 1), (0, +-2, 1), 5 s per edge with septic
 # smooth-steps, and the D1 paper-random disturbance from 25 s. Format: docs/scenario-format.md.
 name: s6-diamond
-description: "Diamond with the D1 paper-random disturbance from 25 s (spec 15.1 S6)"
+description: "Diamond with the D1 paper-random disturbance from 25 s (docs/model.md §15.1 S6)"
 seed: 1
 horizon_s: 100
 airframe: paper

@@ -164,7 +164,7 @@ json Analyze(const ScenarioParams& s) {
     out["outer_inner_bandwidth_ratio"] = wn_inner / wn_outer;
   }
   notes.push_back(
-      "observer poles and the joint error system of spec eq. 42 appear once a "
+      "observer poles and the joint error system of docs/model.md §12 (eq. 42) appear once a "
       "disturbance observer is configured");
   out["notes"] = notes;
   return out;

@@ -16,7 +16,6 @@
 #include "cli_support.h"
 #include "commands.h"
 #include "progress.h"
-#include "study_tuning.h"
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/experiment/runner.h"
 #include "rotorlab/experiment/summary.h"
@@ -26,6 +25,7 @@
 #include "rotorlab/io/file_writer.h"
 #include "rotorlab/io/trace_writer.h"
 #include "rotorlab_version.h"
+#include "study_tuning.h"
 
 namespace rotorlab::cli {
 namespace {
@@ -268,8 +268,8 @@ void Session::WriteResults() {
 // run competes for the machine).
 void Session::RunTimingPass(ExperimentSummary& summary) const {
   if (!opt_.quiet) {
-    fmt::print(stderr, "{}: timing pass: {} controllers replayed on recorded inputs\n",
-               plan_.name, plan_.groups.size());
+    fmt::print(stderr, "{}: timing pass: {} controllers replayed on recorded inputs\n", plan_.name,
+               plan_.groups.size());
   }
   const std::size_t seeds = plan_.seeds.size();
   for (std::size_t g = 0; g < plan_.groups.size() && g < summary.groups.size(); ++g) {

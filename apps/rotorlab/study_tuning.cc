@@ -43,7 +43,7 @@ struct TunedStudyProblem {
 };
 
 TunedStudyProblem TunedStudyProblemOf(const ExperimentPlan& plan, const ExperimentStudy& study,
-                  const std::string& label) {
+                                      const std::string& label) {
   TunedStudyProblem p;
   for (const std::string& scenario : study.scenarios) {
     for (const RunSpec& run : plan.runs) {
@@ -83,13 +83,13 @@ nlohmann::json TuningFileJson(const ExperimentPlan& plan) {
     if (!study.tuning) continue;
     nlohmann::json controllers = nlohmann::json::object();
     for (const TunedController& c : study.tuning->controllers) {
-      controllers[c.label] = {{"tuned", c.tuned},
-                              {"objective_start", c.objective_start
-                                                      ? nlohmann::json(*c.objective_start)
-                                                      : nlohmann::json(nullptr)},
-                              {"objective_best", c.objective_best ? nlohmann::json(*c.objective_best)
-                                                                  : nlohmann::json(nullptr)},
-                              {"evaluations", c.evaluations}};
+      controllers[c.label] = {
+          {"tuned", c.tuned},
+          {"objective_start",
+           c.objective_start ? nlohmann::json(*c.objective_start) : nlohmann::json(nullptr)},
+          {"objective_best",
+           c.objective_best ? nlohmann::json(*c.objective_best) : nlohmann::json(nullptr)},
+          {"evaluations", c.evaluations}};
     }
     studies[study.name] = {{"controllers", std::move(controllers)}};
   }
@@ -152,7 +152,8 @@ int TuneStudies(ExperimentPlan& plan, const fs::path& out, int jobs, bool quiet,
   try {
     if (resume && ReadBackTuning(plan, dir / "tuning.json")) {
       ApplyTuned(plan);
-      if (!quiet) fmt::print(stderr, "{}: tuned values read back from {}\n", plan.name, dir.string());
+      if (!quiet)
+        fmt::print(stderr, "{}: tuned values read back from {}\n", plan.name, dir.string());
       return 0;
     }
     fs::create_directories(dir);

@@ -54,8 +54,8 @@ constexpr std::string_view kControllerEntryKeys[] = {"label", "controller", "set
 constexpr std::string_view kControllerFileKeys[] = {"label", "controller", "set"};
 constexpr std::string_view kStudyKeys[] = {"name",        "title",  "scenarios",
                                            "controllers", "design", "tuning"};
-constexpr std::string_view kTuningKeys[] = {"objective", "method", "budget",
-                                            "optimizer_seed", "seeds", "params"};
+constexpr std::string_view kTuningKeys[] = {"objective",      "method", "budget",
+                                            "optimizer_seed", "seeds",  "params"};
 constexpr std::string_view kDesignKeys[] = {"factors", "cells", "gain"};
 constexpr std::string_view kFactorKeys[] = {"name", "levels"};
 constexpr std::string_view kGainKeys[] = {"from", "to"};
@@ -328,7 +328,8 @@ class ExperimentReader {
     return value;
   }
 
-  std::vector<std::uint64_t> ReadSeeds(const YAML::Node& node, const std::string& key = "seeds") const {
+  std::vector<std::uint64_t> ReadSeeds(const YAML::Node& node,
+                                       const std::string& key = "seeds") const {
     std::vector<std::uint64_t> seeds;
     if (node.IsSequence()) {
       if (node.size() == 0) Fail(node, key, "must not be empty");
@@ -349,7 +350,8 @@ class ExperimentReader {
     }
     const std::vector<Entry> entries = MapEntries(node, key, kSeedRangeKeys, "in seeds");
     std::uint64_t first = 1;
-    if (const Entry* e = FindEntry(entries, "first")) first = ReadPositive(e->value, JoinKey(key, "first"));
+    if (const Entry* e = FindEntry(entries, "first"))
+      first = ReadPositive(e->value, JoinKey(key, "first"));
     const Entry* count_entry = FindEntry(entries, "count");
     if (count_entry == nullptr) Fail(node, key, "missing required key 'count'");
     const std::uint64_t count = ReadPositive(count_entry->value, JoinKey(key, "count"));
@@ -827,9 +829,10 @@ class ExperimentReader {
   StudyTuning ReadTuning(const YAML::Node& node, const std::string& key,
                          const std::vector<std::string>& controllers) {
     if (!node.IsMap()) {
-      Fail(node, key,
-           fmt::format("expected a mapping with 'objective', 'budget', 'seeds' and 'params', got {}",
-                       Describe(node)));
+      Fail(
+          node, key,
+          fmt::format("expected a mapping with 'objective', 'budget', 'seeds' and 'params', got {}",
+                      Describe(node)));
     }
     const std::vector<Entry> entries = MapEntries(node, key, kTuningKeys, "in a tuning block");
     StudyTuning t;

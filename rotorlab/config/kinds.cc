@@ -7,13 +7,17 @@ namespace config_internal {
 
 const std::vector<TrajectoryKind>& TrajectoryKindTable() {
   static const std::vector<TrajectoryKind> kTable = {
-      {"helix", "p = c + (r cos(w t + phase), r sin(w t + phase), z0 + v_z t) (spec §4.1, default)",
+      {"helix",
+       "p = c + (r cos(w t + phase), r sin(w t + phase), z0 + v_z t) (docs/model.md §4.1, default)",
        []() -> TrajectoryParams { return HelixParams{}; }},
-      {"circle", "the helix with v_z = 0 at height h (spec §4.2)",
+      {"circle", "the helix with v_z = 0 at height h (docs/model.md §4.2)",
        []() -> TrajectoryParams { return CircleParams{}; }},
-      {"diamond", "four vertices joined by septic smooth-steps, stopping at each (spec §4.3)",
+      {"diamond",
+       "four vertices joined by septic smooth-steps, stopping at each (docs/model.md §4.3)",
        []() -> TrajectoryParams { return DiamondParams{}; }},
-      {"hover", "constant position (a step from the initial condition), optional yaw step (§4.4)",
+      {"hover",
+       "constant position (a step from the initial condition), optional yaw step (docs/model.md "
+       "§4.4)",
        []() -> TrajectoryParams { return HoverParams{}; }},
       {"step", "alias of hover", []() -> TrajectoryParams { return HoverParams{}; }, true},
       {"lemniscate", "figure-8 of Gerono: c + (a sin(w t), (a/2) sin(2 w t), h)",

@@ -76,7 +76,7 @@ struct TunedController {
   std::optional<std::string> controller;  // the entry's controller name (for tuned/LABEL.yaml)
   std::vector<std::string> entry_set;     // the entry's own overrides, before the tuned values
   std::vector<std::string> params;        // "dotted.key=lo:hi", as `rotorlab tune --param`
-  std::vector<double> start;        // the experiment's own value of each key (box centre outside)
+  std::vector<double> start;  // the experiment's own value of each key (box centre outside)
   // Filled once tuned: the best overrides ("key=value"), the objective on the training seeds at the
   // start point and at the best point, and the evaluations used.
   std::vector<std::string> tuned;

@@ -18,10 +18,9 @@ namespace {
 // The tracking-phase values stand in for their full-run counterparts (docs/metrics.md "Tracking
 // phase"): the take-off from the origin is not tracking.
 constexpr std::array<std::string_view, 8> kHeadline = {
-    "steady_state_error_m",    "rmse_pos_tracking_m",
-    "ise_pos_after_disturbance", "deviated_time_s",
-    "chattering_tracking_pct", "control_energy_excess_tracking_pct",
-    "settling_time_s",         "overshoot_pct",
+    "steady_state_error_m", "rmse_pos_tracking_m",     "ise_pos_after_disturbance",
+    "deviated_time_s",      "chattering_tracking_pct", "control_energy_excess_tracking_pct",
+    "settling_time_s",      "overshoot_pct",
 };
 
 std::size_t MetricRow(std::string_view name) {
@@ -40,7 +39,8 @@ void FillStatistics(Finding& f, const std::vector<double>& diffs, Better better)
   const std::optional<SampleStats> s = Summarize(diffs, better);
   f.mean_diff = s->mean;
   f.sd_diff = s->sd;
-  const bool same = std::all_of(diffs.begin(), diffs.end(), [&](double d) { return d == diffs[0]; });
+  const bool same =
+      std::all_of(diffs.begin(), diffs.end(), [&](double d) { return d == diffs[0]; });
   if (f.n >= 2) {
     if (same) {
       f.mean_diff = diffs[0];
@@ -395,7 +395,8 @@ std::string_view VerdictName(Verdict verdict) {
 
 std::vector<Finding> ComputeFindings(const ExperimentPlan& plan, const GroupMetricValues& values) {
   std::vector<Finding> out;
-  for (const ExperimentStudy& study : plan.studies) StudyFindings(plan, study, values, out).Compute();
+  for (const ExperimentStudy& study : plan.studies)
+    StudyFindings(plan, study, values, out).Compute();
   return out;
 }
 

@@ -58,7 +58,8 @@ enum class FindingKind {
 std::string_view FindingKindName(FindingKind kind);
 
 enum class Verdict { kABetter, kBBetter, kNoDifference };
-std::string_view VerdictName(Verdict verdict);  // "a better", "b better", "no detectable difference"
+std::string_view VerdictName(
+    Verdict verdict);  // "a better", "b better", "no detectable difference"
 
 struct Finding {
   FindingKind kind = FindingKind::kPair;
@@ -73,9 +74,9 @@ struct Finding {
   double sd_diff = 0.0;
   std::optional<double> ci95_low;
   std::optional<double> ci95_high;
-  double mean_a = 0.0;    // kPair, kGain: means of a and b over the paired seeds
-  double mean_b = 0.0;    //   (main effects: of the level averages; attribution: T and R)
-  double win_rate = 0.0;  // share of the seeds on which a is better (ties half)
+  double mean_a = 0.0;     // kPair, kGain: means of a and b over the paired seeds
+  double mean_b = 0.0;     //   (main effects: of the level averages; attribution: T and R)
+  double win_rate = 0.0;   // share of the seeds on which a is better (ties half)
   std::size_t wins_a = 0;  // seeds on which a is strictly better
   std::size_t wins_b = 0;  // seeds on which b is strictly better
   std::size_t ties = 0;    // seeds with a difference of exactly 0

@@ -69,8 +69,8 @@ ReplayTiming MeasureControllerReplay(const ScenarioParams& scenario,
   }
   ScenarioParams recorded = scenario;
   recorded.horizon_s = std::min(scenario.horizon_s, options.record_s);
-  const auto capacity = static_cast<std::size_t>(
-      std::ceil(recorded.horizon_s * recorded.rates.inner_hz)) + 2;
+  const auto capacity =
+      static_cast<std::size_t>(std::ceil(recorded.horizon_s * recorded.rates.inner_hz)) + 2;
   RecordingController recorder(MakeScenarioController(recorded), capacity);
   {
     SimLog log;
@@ -100,7 +100,8 @@ ReplayTiming MeasureControllerReplay(const ScenarioParams& scenario,
       const auto stop = Clock::now();
       // The result is used, so the call cannot be optimised away.
       g_sink = cmd.thrust_N;
-      if (i >= warmup) rep[i - warmup] = std::chrono::duration<double, std::micro>(stop - start).count();
+      if (i >= warmup)
+        rep[i - warmup] = std::chrono::duration<double, std::micro>(stop - start).count();
     }
     all.insert(all.end(), rep.begin(), rep.end());
     rep_medians.push_back(Median(rep));

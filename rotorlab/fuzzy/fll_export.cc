@@ -83,13 +83,17 @@ std::string ExportFll(FllEngineKind kind, TNorm t_norm,
                       const std::optional<FllChannelInfo>& channel) {
   std::string out;
   const bool fsmc = kind == FllEngineKind::kFsmc;
-  AppendLine(out, fsmc ? "# rotorlab FSMC reaching law: corrected Table 4 (spec 7.3, erratum E17)"
-                       : "# rotorlab SDF-SMC reaching law: Table 5 on the signed distance G "
-                         "(spec 7.4)");
+  AppendLine(
+      out, fsmc
+               ? "# rotorlab FSMC reaching law: corrected Table 4 (docs/model.md §7.3, erratum E17)"
+               : "# rotorlab SDF-SMC reaching law: Table 5 on the signed distance G "
+                 "(docs/model.md §7.4)");
   if (channel) AppendChannelComment(out, *channel);
   AppendLine(out,
              "# Lsn = clip(g_sn L_sn, +-0.6) (= 0.6 s/phi_s unclipped), Lo = clip(g_o L_o, +-0.6)");
-  AppendLine(out, "# g_sn = 0.6 sqrt(1 + lambda^2)/phi_s, g_o = (beta_r/lambda) g_sn (spec 7.2)");
+  AppendLine(
+      out,
+      "# g_sn = 0.6 sqrt(1 + lambda^2)/phi_s, g_o = (beta_r/lambda) g_sn (docs/model.md §7.2)");
   if (!fsmc) AppendLine(out, "# G = (Lsn + Lo)/sqrt(2) (alpha = 1, eq. 27)");
   AppendLine(out, "# reaching term Psi = u/0.6; the law uses k * Psi");
 

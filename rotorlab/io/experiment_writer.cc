@@ -180,7 +180,9 @@ using md::Percent;
 using md::Sig;
 using md::UnitText;
 
-DiffText Diff(const PairedComparison& p) { return md::Diff(p.mean_diff, p.ci95_low, p.ci95_high); }
+DiffText Diff(const PairedComparison& p) {
+  return md::Diff(p.mean_diff, p.ci95_low, p.ci95_high);
+}
 
 // 1, 2, 3, 7 -> "1–3, 7": a hundred seeds stay one short line.
 std::string SeedList(const std::vector<std::uint64_t>& seeds) {
@@ -353,12 +355,12 @@ void WriteTable6(std::string& out, const ExperimentPlan& plan, const ExperimentS
     const std::string failure_rate =
         ran ? fmt::format("{} ({}/{})", Percent(g->failure_rate), g->failures, g->runs) : "—";
     const std::string execution = ran ? ExecutionCell(*g) : "—";
-    Line(out, fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |", Code(controller),
-                          RunsCell(g, plan.seeds.size()), failure_rate, execution,
-                          MetricCell(g, "chattering_tracking_pct"),
-                          MetricCell(g, "control_energy_excess_tracking_pct"),
-                          MetricCell(g, "rmse_pos_tracking_m"),
-                          MetricCell(g, "steady_state_error_m")));
+    Line(out,
+         fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |", Code(controller),
+                     RunsCell(g, plan.seeds.size()), failure_rate, execution,
+                     MetricCell(g, "chattering_tracking_pct"),
+                     MetricCell(g, "control_energy_excess_tracking_pct"),
+                     MetricCell(g, "rmse_pos_tracking_m"), MetricCell(g, "steady_state_error_m")));
   }
   Line(out);
   std::string timing;
@@ -504,10 +506,11 @@ void WriteStudies(std::string& out, const ExperimentPlan& plan, const Experiment
     }
     Line(out,
          "The requirements are this project's reading of the paper's Table 2 (its \"required "
-         "performance\" factors), stated with the metrics of spec §14–§16; the thresholds are the "
+         "performance\" factors), stated with the metrics of docs/model.md §14; the thresholds are "
+         "the "
          "project's, not numbers the paper defines. A diverged run fails every \"in every run\" "
          "criterion; the means are over the completed runs. Settling is n/a when no run settles "
-         "(with sensor noise the spec expects \"never settles\").");
+         "(with sensor noise settling is not measured, docs/model.md §14).");
     Line(out);
   }
 }
@@ -532,8 +535,7 @@ void WriteAppendix(std::string& out, const ExperimentPlan& plan, const Experimen
     Line(out, fmt::format("{} runs, {} diverged; controller compute time {} µs per call{}; "
                           "wall time {} s per run.",
                           RunsCell(&g, plan.seeds.size()), g.failures, ExecutionCell(g),
-                          g.replay ? " (timing pass: median [p99])" : "",
-                          Sig(g.wall_time_mean_s)));
+                          g.replay ? " (timing pass: median [p99])" : "", Sig(g.wall_time_mean_s)));
     Line(out);
     const bool paired = summary.baseline.has_value();
     Line(out, fmt::format("| metric | unit | n | mean ± CI | median | worst | CVaR 0.9 | "
@@ -576,10 +578,12 @@ void WriteComparability(std::string& out, const ExperimentPlan& plan) {
       "* **The paper's Table 6 numbers cannot be compared with these.** The paper does not say how "
       "it computes chattering, control input energy or the steady-state error (nor the unit of "
       "the latter), and its execution times (100 s / 50 s) cannot be interpreted. The numbers "
-      "here follow this project's definitions (spec §14, docs/metrics.md; spec §19 Q3); at most "
+      "here follow this project's definitions (docs/model.md §14, docs/metrics.md; §19 Q3); at "
+      "most "
       "the qualitative ordering of the controllers can be set beside the paper's.");
   Line(out,
-       "* **Fair comparison and paper mode** (spec §15.2, §19 Q1). The fair comparison, the "
+       "* **Fair comparison and paper mode** (docs/model.md §15.2, §19 Q1). The fair comparison, "
+       "the "
        "default, gives every controller preset the same sensors, position estimator and motor "
        "lag. Paper mode gives the SMC and FSMC baselines truth states and no motor lag, one "
        "possible reading of the paper's comparison; its results are not the fair comparison.");
@@ -597,9 +601,11 @@ void WriteComparability(std::string& out, const ExperimentPlan& plan) {
     Line(out, fmt::format("  Runs with `paper_mode` set: {}.", list));
   }
   Line(out,
-       "* **Event times are not a target** (spec §15.3, §19 Q2). The paper's deviation and return "
+       "* **Event times are not a target** (docs/model.md §15.3, §19 Q2). The paper's deviation "
+       "and return "
        "times (59, 63, 66 s) are not reproduced: the trajectory and disturbance magnitudes here "
-       "are the spec's own (§4, §13), so the events fall at other times. What is compared is the "
+       "are this project's own (docs/model.md §4, §13), so the events fall at other times. What is "
+       "compared is the "
        "qualitative outcome: who deviates, who returns, who stays deviated.");
 }
 

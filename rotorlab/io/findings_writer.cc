@@ -19,13 +19,15 @@
 namespace rotorlab::io {
 namespace {
 
-using nlohmann::json;
 using md::Code;
 using md::Sig;
+using nlohmann::json;
 
 // ------------------------------------------------------------------ JSON
 
-json OptionalNumber(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json OptionalNumber(const std::optional<double>& v) {
+  return v ? json(*v) : json(nullptr);
+}
 
 json Interval(const std::optional<double>& low, const std::optional<double>& high) {
   if (!low || !high) return nullptr;
@@ -130,7 +132,9 @@ double Strength(const json& f) {
   return scale > 0.0 ? std::abs(f.value("mean_diff", 0.0)) / scale : 0.0;
 }
 
-bool Detectable(const json& f) { return f.value("verdict", "") != "no detectable difference"; }
+bool Detectable(const json& f) {
+  return f.value("verdict", "") != "no detectable difference";
+}
 
 std::vector<const json*> FindingsOf(const json& summary, std::string_view study,
                                     std::string_view scenario, std::string_view kind) {
@@ -257,7 +261,8 @@ std::string PairSentence(const PairFindings& pair) {
   if (!p.any_detectable) {
     s = fmt::format("{} and {} are indistinguishable on every headline metric ({}): {}", a, b, n,
                     JoinList(none));
-    if (!identical.empty()) s += fmt::format("; identical on every seed in {}", JoinList(identical));
+    if (!identical.empty())
+      s += fmt::format("; identical on every seed in {}", JoinList(identical));
     return s + ".";
   }
   // The better side first: "a has lower X ... than b, but higher Y ...".
@@ -301,9 +306,10 @@ void WriteScenarioFindings(std::string& out, const json& summary, const json& st
   const std::string name = study.value("name", "");
   std::vector<PairFindings> pairs = GroupPairs(FindingsOf(summary, name, scenario, "pair"));
   if (pairs.empty()) {
-    out += fmt::format("**Findings{}.** No pair of controllers has a completed run on a common "
-                       "seed, so nothing is compared.\n\n",
-                       scenarios > 1 ? fmt::format(" on {}", Code(scenario)) : "");
+    out += fmt::format(
+        "**Findings{}.** No pair of controllers has a completed run on a common "
+        "seed, so nothing is compared.\n\n",
+        scenarios > 1 ? fmt::format(" on {}", Code(scenario)) : "");
     return;
   }
   std::vector<const PairFindings*> loud, quiet;
@@ -326,14 +332,15 @@ void WriteScenarioFindings(std::string& out, const json& summary, const json& st
     out += PairSentence(*quiet[i]);
     out += '\n';
   }
-  const std::size_t left = (loud.size() > kMaxDetectablePairs ? loud.size() - kMaxDetectablePairs
-                                                              : 0) +
-                           (quiet.size() > kMaxQuietPairs ? quiet.size() - kMaxQuietPairs : 0);
+  const std::size_t left =
+      (loud.size() > kMaxDetectablePairs ? loud.size() - kMaxDetectablePairs : 0) +
+      (quiet.size() > kMaxQuietPairs ? quiet.size() - kMaxQuietPairs : 0);
   if (left > 0) {
-    out += fmt::format("* {} of the {} pairs {} in the appendix (All pairwise findings) and in "
-                       "summary.json `findings`.\n",
-                       left == 1 ? std::string("The other") : fmt::format("The other {}", left),
-                       pairs.size(), left == 1 ? "is" : "are");
+    out += fmt::format(
+        "* {} of the {} pairs {} in the appendix (All pairwise findings) and in "
+        "summary.json `findings`.\n",
+        left == 1 ? std::string("The other") : fmt::format("The other {}", left), pairs.size(),
+        left == 1 ? "is" : "are");
   }
   out += "\n";
 }
@@ -353,8 +360,8 @@ void WriteDesign(std::string& out, const json& summary, const json& study,
   std::map<std::pair<std::string, std::string>, std::vector<const json*>> by_factor;
   std::vector<std::pair<std::string, std::string>> order;
   for (const json* f : mains) {
-    const auto key = std::make_pair(f->value("factor", ""), f->value("a", "") + "|" +
-                                                                f->value("b", ""));
+    const auto key =
+        std::make_pair(f->value("factor", ""), f->value("a", "") + "|" + f->value("b", ""));
     if (!by_factor.contains(key)) order.push_back(key);
     by_factor[key].push_back(f);
   }
@@ -371,8 +378,7 @@ void WriteDesign(std::string& out, const json& summary, const json& study,
       } else if (Detectable(*f)) {
         shown.push_back(fmt::format("{} {} (Δ {}{})",
                                     f->value("mean_diff", 0.0) < 0.0 ? "lowers" : "raises",
-                                    Noun(f->value("metric", "")), DeltaText(*f),
-                                    RelativeText(*f)));
+                                    Noun(f->value("metric", "")), DeltaText(*f), RelativeText(*f)));
       } else {
         none.push_back(UndetectableItem(*f));
       }
@@ -437,8 +443,8 @@ void WriteDesign(std::string& out, const json& summary, const json& study,
       const std::optional<double> share = Num(*s, "share_pct");
       const std::string share_text =
           gain_detectable && share ? fmt::format("{} %", Sig(*share, 2)) : "—";
-      row += fmt::format(" {}{} | {} |", DeltaText(*s), Detectable(*s) ? "" : " (n.s.)",
-                         share_text);
+      row +=
+          fmt::format(" {}{} | {} |", DeltaText(*s), Detectable(*s) ? "" : " (n.s.)", share_text);
     }
     if (!inter.empty()) {
       const json* x = nullptr;
@@ -468,7 +474,8 @@ std::string ValueText(const json& v) {
 }
 
 void WriteComparability(std::string& out, const json& summary, const json& study) {
-  const std::vector<std::string> controllers = study.value("controllers", std::vector<std::string>{});
+  const std::vector<std::string> controllers =
+      study.value("controllers", std::vector<std::string>{});
   const json comp = study.value("comparability", json::object());
   if (controllers.size() < 2) return;
   // Keys of another controller family (absent for some) are counted, not listed: a PID has no
@@ -485,13 +492,15 @@ void WriteComparability(std::string& out, const json& summary, const json& study
     }
   }
   if (shown.empty()) {
-    out += "**What differs between these controllers**: nothing but the controller: every "
-           "resolved scenario key is the same for all of them.\n\n";
+    out +=
+        "**What differs between these controllers**: nothing but the controller: every "
+        "resolved scenario key is the same for all of them.\n\n";
   } else {
-    out += "**What differs between these controllers** (every resolved scenario key whose value "
-           "is not the same for all of them; `effective.*`: what the run really uses once the "
-           "presets and paper mode are applied; — : the key does not exist for that "
-           "controller):\n\n";
+    out +=
+        "**What differs between these controllers** (every resolved scenario key whose value "
+        "is not the same for all of them; `effective.*`: what the run really uses once the "
+        "presets and paper mode are applied; — : the key does not exist for that "
+        "controller):\n\n";
     std::string header = "| key |";
     std::string rule = "|---|";
     for (const std::string& c : controllers) {
@@ -542,10 +551,9 @@ void WriteComparability(std::string& out, const json& summary, const json& study
         }
       }
       (observer ? any_with_observer : any_without_observer) = true;
-      warnings.push_back(fmt::format("{}{} ({}; {})", Code(key.second),
-                                     scenarios.size() > 1 ? " on " + Code(key.first) : "",
-                                     JoinList(by_group[key]),
-                                     observer ? "an observer compensates d̂" : "no observer"));
+      warnings.push_back(fmt::format(
+          "{}{} ({}; {})", Code(key.second), scenarios.size() > 1 ? " on " + Code(key.first) : "",
+          JoinList(by_group[key]), observer ? "an observer compensates d̂" : "no observer"));
     }
   }
   if (!warnings.empty()) {
@@ -582,8 +590,9 @@ void WriteTuning(std::string& out, const json& study) {
       t.value("method", ""), t.value("budget", 0), t.value("optimizer_seed", 0),
       t.value("objective", ""), JoinList(seeds), t.value("folder", "tuned/"));
   if (!t.contains("controllers")) return;
-  out += "| controller | tuned values | objective on the training seeds | evaluations |\n"
-         "|---|---|---|---|\n";
+  out +=
+      "| controller | tuned values | objective on the training seeds | evaluations |\n"
+      "|---|---|---|---|\n";
   for (const auto& [label, c] : t["controllers"].items()) {
     std::vector<std::string> values;
     if (c.contains("tuned") && c["tuned"].is_object()) {
@@ -619,16 +628,17 @@ bool CleanContrast(const ExperimentStudy& study, std::size_t i, std::size_t j,
   bool differ = false;
   for (const ComparabilityRow& row : study.comparability) {
     if (row.values[i] == row.values[j]) continue;
-    const bool matched = std::any_of(prefixes.begin(), prefixes.end(), [&](const std::string& p) {
-      return row.key.starts_with(p);
-    });
+    const bool matched = std::any_of(prefixes.begin(), prefixes.end(),
+                                     [&](const std::string& p) { return row.key.starts_with(p); });
     if (!matched) return false;
     differ = true;
   }
   return differ;
 }
 
-std::string Fmt(double v) { return Sig(v, 4); }
+std::string Fmt(double v) {
+  return Sig(v, 4);
+}
 
 }  // namespace
 
@@ -711,14 +721,10 @@ json TuningToJson(const ExperimentStudy& study) {
                             {"objective_best", OptionalNumber(c.objective_best)},
                             {"evaluations", c.evaluations}};
   }
-  return {{"objective", t.objective},
-          {"method", t.method},
-          {"budget", t.budget},
-          {"optimizer_seed", t.optimizer_seed},
-          {"seeds", t.seeds},
-          {"done", t.done},
-          {"folder", "tuned/"},
-          {"controllers", std::move(controllers)}};
+  return {{"objective", t.objective}, {"method", t.method},
+          {"budget", t.budget},       {"optimizer_seed", t.optimizer_seed},
+          {"seeds", t.seeds},         {"done", t.done},
+          {"folder", "tuned/"},       {"controllers", std::move(controllers)}};
 }
 
 json GainWarningsToJson(const ExperimentPlan& plan) {
@@ -761,10 +767,11 @@ json DifferencesFromPaperToJson(const ExperimentPlan& plan) {
   std::vector<Difference> list = {
       {"accelerometer sampling",
        "f̃_B = f_B + n_a sampled at 100 Hz (a point sample)",
-       s.sensors.accel_averaging
-           ? "integrating: the mean specific force over each 10-ms period (`sensors.accel_averaging: true`)"
-           : "point sample (`sensors.accel_averaging: false`)",
-       "docs/model.md §3: a point sample aliases the loop-synchronous rotor chattering of a sign-law "
+       s.sensors.accel_averaging ? "integrating: the mean specific force over each 10-ms period "
+                                   "(`sensors.accel_averaging: true`)"
+                                 : "point sample (`sensors.accel_averaging: false`)",
+       "docs/model.md §3: a point sample aliases the loop-synchronous rotor chattering of a "
+       "sign-law "
        "SMC into a bias of the position estimate",
        {"sensors.accel_averaging"},
        ""},
@@ -776,12 +783,14 @@ json DifferencesFromPaperToJson(const ExperimentPlan& plan) {
                    o.discretisation == EsoDiscretisation::kEuler ? "forward-Euler" : "ZOH"),
        "docs/model.md §10.1 (2–6 rad/s and 15–60 rad/s were stable; 10 rad/s in position raised "
        "chattering and saturation)",
-       {"estimation.observer.position_bandwidth_radps", "estimation.observer.attitude_bandwidth_radps"},
+       {"estimation.observer.position_bandwidth_radps",
+        "estimation.observer.attitude_bandwidth_radps"},
        "not varied here (a sweep over `estimation.observer.position_bandwidth_radps` measures it, "
        "docs/sweeps.md)"},
       {"which controllers get the observer",
        "C-SMC and C-FSMC without the DO, C-DLSDF with it",
-       "the presets (`estimation.observer.kind: preset`: none for smc and fsmc, the LESO for dlsdf); "
+       "the presets (`estimation.observer.kind: preset`: none for smc and fsmc, the LESO for "
+       "dlsdf); "
        "the fair comparison gives all three the LESO",
        "docs/model.md §15.2",
        {"effective.observer", "estimation.observer"},
@@ -795,7 +804,7 @@ json DifferencesFromPaperToJson(const ExperimentPlan& plan) {
       {"Table 5 and the signed distance",
        "G = signed distance to the switching line, membership functions \"with different x-index "
        "values\", α unspecified",
-       fmt::format("G = (ξ_sn + α ξ_o)/√(1 + α²), α = {}, triangles at 0.1414 k", 
+       fmt::format("G = (ξ_sn + α ξ_o)/√(1 + α²), α = {}, triangles at 0.1414 k",
                    sliding != nullptr ? Fmt(sliding->alpha) : std::string("1")),
        "docs/model.md §7.4 (erratum E18)",
        {},
@@ -807,7 +816,8 @@ json DifferencesFromPaperToJson(const ExperimentPlan& plan) {
        {},
        "not measured: the printed surface diverges"},
       {"rotor coefficients and rotor speed",
-       fmt::format("Table 3: K_t = 0.0221, K_d = 0.00748, so Ω_h = 17.5 rad/s (167 rpm) for 2.75 kg"),
+       fmt::format(
+           "Table 3: K_t = 0.0221, K_d = 0.00748, so Ω_h = 17.5 rad/s (167 rpm) for 2.75 kg"),
        fmt::format("airframe `{}`: K_t = {}, K_d = {}, Ω_h = {} rad/s, J_r = {}", a.name,
                    Fmt(a.thrust_coeff), Fmt(a.drag_coeff), Fmt(a.hover_rotor_speed()),
                    Fmt(a.rotor_inertia_kgm2)),
@@ -893,8 +903,7 @@ std::string FormatStudyPreambleMarkdown(const json& summary, std::string_view na
   const json* study = FindStudy(summary, name);
   if (study == nullptr) return "";
   std::string out;
-  const std::vector<std::string> scenarios =
-      study->value("scenarios", std::vector<std::string>{});
+  const std::vector<std::string> scenarios = study->value("scenarios", std::vector<std::string>{});
   for (const std::string& scenario : scenarios) {
     WriteScenarioFindings(out, summary, *study, scenario, scenarios.size());
     if (study->contains("design") && (*study)["design"].is_object()) {
@@ -932,8 +941,9 @@ std::string FormatFindingsAppendixMarkdown(const json& summary) {
     }
     if (rows.empty()) continue;
     out += fmt::format("### Study `{}`\n\n", name);
-    out += "| scenario | kind | metric | comparison | Δ [95 % CI] | relative | n | verdict |\n"
-           "|---|---|---|---|---|---|---|---|\n";
+    out +=
+        "| scenario | kind | metric | comparison | Δ [95 % CI] | relative | n | verdict |\n"
+        "|---|---|---|---|---|---|---|---|\n";
     out += rows + "\n";
   }
   return out;
@@ -942,9 +952,10 @@ std::string FormatFindingsAppendixMarkdown(const json& summary) {
 std::string FormatDifferencesMarkdown(const json& summary) {
   std::string out;
   if (!summary.contains("differences_from_paper")) return out;
-  out += "Every setting where these runs depart from the paper's description (Abro et al. 2021), "
-         "where the choice comes from, the value used, and the study of this experiment that "
-         "measures its effect:\n\n";
+  out +=
+      "Every setting where these runs depart from the paper's description (Abro et al. 2021), "
+      "where the choice comes from, the value used, and the study of this experiment that "
+      "measures its effect:\n\n";
   for (const json& d : summary["differences_from_paper"]) {
     std::vector<std::string> studies;
     if (d.contains("measured_by") && d["measured_by"].is_array()) {

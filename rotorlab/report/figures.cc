@@ -946,7 +946,8 @@ class Planner {
     f.title = fmt::format("{} × {}, {}: position estimator, z axis", scenario, g->controller,
                           SeedText(g->seed));
     f.caption = fmt::format(
-        "The position estimator (spec §9) on the z axis: the true z and v_z (black), the last GPS "
+        "The position estimator (docs/model.md §9) on the z axis: the true z and v_z (black), the "
+        "last GPS "
         "fix (grey steps, held between the 10-Hz fixes) and the estimate (colour of {}), the whole "
         "run on the left and {}–{} s on the right ({}).",
         g->controller, Num(zoom0), Num(zoom1), TraceRate(t));

@@ -676,7 +676,8 @@ std::string FormatReportHtml(const Results& results, const FigurePlan& plan,
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
       "<title>rotorlab report: {}</title>\n<style>{}</style>\n</head>\n<body>\n",
-      EscapeHtml(r.summary.value("name", "experiment")), std::string(kCss) + std::string(FindingsCss()));
+      EscapeHtml(r.summary.value("name", "experiment")),
+      std::string(kCss) + std::string(FindingsCss()));
   page += Header(r);
   page += "<nav id=\"contents\">\n<h2>Contents</h2>\n<ol>\n";
   for (const auto& [id, title] : contents) {

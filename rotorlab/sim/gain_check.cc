@@ -23,7 +23,9 @@ struct ChannelBound {
   }
 };
 
-std::string Num(double v) { return fmt::format("{:.3g}", v); }
+std::string Num(double v) {
+  return fmt::format("{:.3g}", v);
+}
 
 }  // namespace
 
@@ -34,8 +36,8 @@ std::vector<GainShortfall> SwitchingGainShortfalls(const ScenarioParams& s) {
   const double m = a.mass_kg, g = a.gravity_mps2;
   std::array<ChannelBound, 6> bound;
   for (std::size_t i = 0; i < s.disturbances.size(); ++i) {
-    const std::string where = fmt::format("disturbances[{}] {}", i,
-                                          DisturbanceKindName(s.disturbances[i]));
+    const std::string where =
+        fmt::format("disturbances[{}] {}", i, DisturbanceKindName(s.disturbances[i]));
     std::visit(
         Overloaded{
             [&](const PaperRandomParams& p) {
@@ -55,10 +57,10 @@ std::vector<GainShortfall> SwitchingGainShortfalls(const ScenarioParams& s) {
                 bound[c].Add(std::abs(p.force_N[c]) / m,
                              fmt::format("{}: |F| / m = {} / {}", where,
                                          Num(std::abs(p.force_N[c])), Num(m)));
-                bound[3 + c].Add(std::abs(p.torque_Nm[c]) / a.inertia_kgm2[c],
-                                 fmt::format("{}: |tau| / J = {} / {}", where,
-                                             Num(std::abs(p.torque_Nm[c])),
-                                             Num(a.inertia_kgm2[c])));
+                bound[3 + c].Add(
+                    std::abs(p.torque_Nm[c]) / a.inertia_kgm2[c],
+                    fmt::format("{}: |tau| / J = {} / {}", where, Num(std::abs(p.torque_Nm[c])),
+                                Num(a.inertia_kgm2[c])));
               }
             },
             [&](const PayloadParams& p) {
@@ -83,9 +85,9 @@ std::vector<GainShortfall> SwitchingGainShortfalls(const ScenarioParams& s) {
               bound[2].Add(g * (1.0 / (4.0 * eta) - 0.25),
                            fmt::format("{}: g (1/(4 eta) - 1/4), eta = {}", where, Num(eta)));
               const int axis = p.rotor == 1 || p.rotor == 3 ? 4 : 3;  // pitch : roll
-              bound[axis].Add(a.arm_length_m * hover / a.inertia_kgm2[axis - 3],
-                              fmt::format("{}: l (1 - eta) m g / (4 eta J), eta = {}", where,
-                                          Num(eta)));
+              bound[axis].Add(
+                  a.arm_length_m * hover / a.inertia_kgm2[axis - 3],
+                  fmt::format("{}: l (1 - eta) m g / (4 eta J), eta = {}", where, Num(eta)));
               bound[5].Add(a.drag_coeff / a.thrust_coeff * hover / a.inertia_kgm2[2],
                            fmt::format("{}: (K_d/K_t)(1 - eta) m g / (4 eta J_psi), eta = {}",
                                        where, Num(eta)));
@@ -94,9 +96,8 @@ std::vector<GainShortfall> SwitchingGainShortfalls(const ScenarioParams& s) {
         },
         s.disturbances[i]);
   }
-  const std::array<const SlidingChannelGains*, 6> gains = {&sliding->x,    &sliding->y,
-                                                           &sliding->z,    &sliding->roll,
-                                                           &sliding->pitch, &sliding->yaw};
+  const std::array<const SlidingChannelGains*, 6> gains = {
+      &sliding->x, &sliding->y, &sliding->z, &sliding->roll, &sliding->pitch, &sliding->yaw};
   const bool observer = ResolveEstimation(s).observer.kind != ObserverKind::kNone;
   std::vector<GainShortfall> out;
   for (std::size_t c = 0; c < 6; ++c) {

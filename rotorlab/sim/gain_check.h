@@ -10,7 +10,8 @@
 //   wind (D2)           x, y, z: C_w,c (|v_w,c| + A |n_c|) / m (mean wind plus the gust along the
 //                       unit gust direction n, the vehicle's own speed and any turbulence left out)
 //   rotor_loss (D4)     the hover values of docs/model.md §13: z g(1/(4η) − 1/4); pitch (rotors 1,
-//                       3) or roll (2, 4) l(1 − η) m g / (4η J); yaw (K_d/K_t)(1 − η) m g / (4η J_ψ)
+//                       3) or roll (2, 4) l(1 − η) m g / (4η J); yaw (K_d/K_t)(1 − η) m g / (4η
+//                       J_ψ)
 // (m, J, l, K_t, K_d of the scenario's airframe). Parameter mismatch and sensor faults imply no
 // bound here. Only the sliding-mode cascade (smc, smc_sat, fsmc, dlsdf) has a switching gain k per
 // channel; the other controllers are never reported. A disturbance observer that compensates d̂
@@ -25,12 +26,12 @@
 namespace rotorlab {
 
 struct GainShortfall {
-  std::string channel;   // "x", "y", "z", "roll", "pitch", "yaw"
-  std::string gain_key;  // "controller.x.k"
-  double gain = 0.0;     // k [m/s² or rad/s²]
-  double bound = 0.0;    // the disturbance bound of the channel, same unit
-  std::string unit;      // "m/s^2" or "rad/s^2"
-  std::string sources;   // "disturbances[0] paper_random: |mu| + 3 sigma = 0.5 + 3 x 0.4"
+  std::string channel;    // "x", "y", "z", "roll", "pitch", "yaw"
+  std::string gain_key;   // "controller.x.k"
+  double gain = 0.0;      // k [m/s² or rad/s²]
+  double bound = 0.0;     // the disturbance bound of the channel, same unit
+  std::string unit;       // "m/s^2" or "rad/s^2"
+  std::string sources;    // "disturbances[0] paper_random: |mu| + 3 sigma = 0.5 + 3 x 0.4"
   bool observer = false;  // a disturbance observer runs for this controller (it compensates d̂)
 };
 

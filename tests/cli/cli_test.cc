@@ -40,6 +40,14 @@ TEST_F(Cli, ListEverySection) {
   EXPECT_EQ(c.exit_code, 0);
   EXPECT_EQ(c.out.find("trajectories:"), std::string::npos);
   EXPECT_EQ(Run("list bogus").exit_code, 2);
+  // Users do not have the specification: what the CLI prints cites docs/model.md (issue 16).
+  const Result all = Run("list scenarios");
+  const Result fll = Run("export-fll --controller fsmc");
+  for (const std::string& text : {r.out, all.out, fll.out}) {
+    EXPECT_EQ(text.find("spec "), std::string::npos);
+    EXPECT_EQ(text.find("(spec"), std::string::npos);
+  }
+  EXPECT_NE(r.out.find("docs/model.md §4.1"), std::string::npos);
 }
 
 TEST_F(Cli, ValidateEveryShippedScenario) {

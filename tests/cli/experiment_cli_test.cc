@@ -1,5 +1,6 @@
 // `rotorlab run` and `rotorlab reproduce` as a user runs them: outputs, determinism across --jobs,
 // interruption and --resume, bad input, and the ordering of spec §15.3 in a short reproduction.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -47,6 +48,84 @@ class ExperimentCli : public rotorlab::cli_test::CliTest {
                      "controllers: [fsmc, dlsdf]\n");
   }
 };
+
+// A tuned study (docs/experiment-format.md "Tuned studies") and a factorial design: the tuning
+// runs first on its training seeds, writes tuned/, the runs use the tuned gains, and the summaries
+// carry the findings, the design's attribution and the tuning.
+TEST_F(ExperimentCli, TunedStudyAndDesignGiveFindings) {
+  const fs::path exp = Write(
+      "tuned.yaml",
+      "name: tuned\n"
+      "seeds: [1, 2]\n"
+      "set: [horizon_s=12, rates.log_hz=100, metrics.tracking_start_s=4]\n"
+      "studies:\n"
+      "  - name: t\n"
+      "    scenarios: [s1-paper]\n"
+      "    controllers:\n"
+      "      - {label: smc-t, controller: smc, set: [estimation.observer.kind=eso]}\n"
+      "      - {label: dlsdf-t, controller: dlsdf}\n"
+      "    tuning:\n"
+      "      objective: mean(rmse_pos_tracking_m)\n"
+      "      budget: 12\n"
+      "      seeds: [7]\n"
+      "      params: {smc-t: [controller.x.k=0.1:2], dlsdf-t: [controller.x.k=0.1:2]}\n"
+      "  - name: x\n"
+      "    scenarios: [s1-paper]\n"
+      "    controllers:\n"
+      "      - {label: smc-do, controller: smc, set: [estimation.observer.kind=eso]}\n"
+      "      - {label: fsmc-do, controller: fsmc, set: [estimation.observer.kind=eso]}\n"
+      "  - name: d\n"
+      "    scenarios: [s1-paper]\n"
+      "    controllers: [smc, fsmc, smc-do, fsmc-do]\n"
+      "    design:\n"
+      "      factors: [{name: law, levels: [sign, fuzzy]}, {name: obs, levels: [none, eso]}]\n"
+      "      cells: {smc: [sign, none], fsmc: [fuzzy, none], smc-do: [sign, eso], fsmc-do: "
+      "[fuzzy, eso]}\n"
+      "      gain: {from: smc, to: fsmc-do}\n");
+  const fs::path out = dir_ / "out";
+  const Result r = Run("run " + exp.string() + " --out " + out.string() + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f :
+       {"tuned/smc-t.yaml", "tuned/dlsdf-t.yaml", "tuned/smc-t-history.csv", "tuned/tuning.json"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  const auto summary = nlohmann::json::parse(ReadFile(out / "summary.json"));
+  const nlohmann::json& tuning = summary["studies"][0]["tuning"];
+  ASSERT_TRUE(tuning.is_object());
+  EXPECT_TRUE(tuning["done"].get<bool>());
+  const double k = tuning["controllers"]["smc-t"]["tuned"]["controller.x.k"].get<double>();
+  EXPECT_GE(k, 0.1);
+  EXPECT_LE(k, 2.0);
+  // The runs used the tuned value (the resolved scenario of the run folder).
+  EXPECT_NE(
+      ReadFile(out / "runs/s1-paper/smc-t/seed-1/scenario.yaml").find(fmt::format("k: {}", k)),
+      std::string::npos);
+  std::size_t pairs = 0, attributions = 0;
+  for (const auto& f : summary["findings"]) {
+    EXPECT_TRUE(f.contains("ci95") && f.contains("verdict") && f.contains("mean_diff"));
+    pairs += f["kind"] == "pair" ? 1 : 0;
+    attributions += f["kind"] == "attribution" ? 1 : 0;
+  }
+  EXPECT_GT(pairs, 0u);
+  EXPECT_GT(attributions, 0u);
+  EXPECT_TRUE(summary["studies"][1]["comparability"].contains("controller.name"));
+  for (const auto& g : summary["groups"]) {
+    const auto& t = g["timing"];
+    EXPECT_EQ(t["method"], "replay");
+    EXPECT_LE(t["controller_compute_median_us"].get<double>(),
+              t["controller_compute_p99_us"].get<double>());
+  }
+  const std::string md = ReadFile(out / "summary.md");
+  EXPECT_NE(md.find("**Findings** (paired by seed"), std::string::npos);
+  EXPECT_NE(md.find("**Attribution**"), std::string::npos);
+  EXPECT_NE(md.find("**Tuning**"), std::string::npos);
+  EXPECT_NE(md.find("## Differences from the paper"), std::string::npos);
+  EXPECT_NE(md.find("Switching gain below the disturbance bound"), std::string::npos);
+  // A sweep refuses a tuned study.
+  const Result s = Run("sweep " + exp.string() + " --seeds 1 --out " + (dir_ / "sw").string());
+  EXPECT_EQ(s.exit_code, 2);
+  EXPECT_NE(s.err.find("tunes its controllers"), std::string::npos) << s.err;
+}
 
 TEST_F(ExperimentCli, RunWritesEveryOutput) {
   const fs::path exp = SmallExperiment(2, 30.0);

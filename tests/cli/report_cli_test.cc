@@ -445,9 +445,16 @@ void ReportCli::CheckChromiumShowsTheTablesAndEveryFigure() {
   for (const std::string id :
        {"table6-tiny-s1-paper", "table2-tiny-s1-paper", "table6-tiny-s7-step",
         "table2-tiny-s7-step", "stats-s1-paper.fsmc", "stats-s1-paper.dlsdf", "stats-s7-step.fsmc",
-        "stats-s7-step.dlsdf", "manifest-table", "parameters", "controller-colours"}) {
+        "stats-s7-step.dlsdf", "manifest-table", "parameters", "controller-colours",
+        "findings-tiny", "differences-from-the-paper"}) {
     EXPECT_NE(html.find("id=\"" + id + "\""), std::string::npos) << id;
   }
+  // The findings blocks come from summary.json (findings_html.h), in place of summary.md's own
+  // rendering: their markers never reach the page, and the Findings appear once per scenario.
+  EXPECT_EQ(html.find("rotorlab:study-preamble"), std::string::npos);
+  EXPECT_EQ(html.find("rotorlab:end"), std::string::npos);
+  EXPECT_NE(html.find("<strong>Findings on <code>s1-paper</code></strong>"), std::string::npos);
+  EXPECT_NE(html.find("What differs between these controllers"), std::string::npos);
   const std::vector<std::string> ids = FigureIds(ReadFile(Out() / "report.html"));
   ASSERT_EQ(ids.size(), 14u);
   for (const std::string& id : ids) {

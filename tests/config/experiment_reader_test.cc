@@ -348,31 +348,34 @@ std::vector<BadExperiment> BadExperiments() {
        "exp.yaml:3: studies[0].scenario: unknown key; valid keys in a study: name, title, "
        "scenarios, controllers, design, tuning$"},
       {"design_not_full_factorial",
-       kHead + Lines({"studies:", "  - name: a", "    scenarios: [s1-paper]",
-                      "    controllers: [smc, fsmc, dlsdf]", "    design:",
-                      "      factors: [{name: law, levels: [sign, fuzzy]}, {name: obs, levels: "
-                      "[none, eso]}]",
-                      "      cells: {smc: [sign, none], fsmc: [fuzzy, none], dlsdf: [fuzzy, eso]}"}),
-       "exp.yaml:8: studies[0].design.cells: 3 cells for 4 combinations of levels: a design must be "
+       kHead +
+           Lines({"studies:", "  - name: a", "    scenarios: [s1-paper]",
+                  "    controllers: [smc, fsmc, dlsdf]", "    design:",
+                  "      factors: [{name: law, levels: [sign, fuzzy]}, {name: obs, levels: "
+                  "[none, eso]}]",
+                  "      cells: {smc: [sign, none], fsmc: [fuzzy, none], dlsdf: [fuzzy, eso]}"}),
+       "exp.yaml:8: studies[0].design.cells: 3 cells for 4 combinations of levels: a design must "
+       "be "
        "a full factorial (every combination exactly once)$"},
       {"design_unknown_level",
        kHead + Lines({"studies:", "  - name: a", "    scenarios: [s1-paper]",
-                      "    controllers: [smc, fsmc]", "    design:",
-                      "      factors: [{name: law, levels: [sign, fuzzy]}]",
+                      "    controllers: [smc, fsmc]",
+                      "    design:", "      factors: [{name: law, levels: [sign, fuzzy]}]",
                       "      cells: {smc: [sign], fsmc: [fuzy]}"}),
        "exp.yaml:8: studies[0].design.cells.fsmc[0]: unknown level 'fuzy' of factor 'law'; levels: "
        "sign, fuzzy$"},
       {"design_same_cell_twice",
        kHead + Lines({"studies:", "  - name: a", "    scenarios: [s1-paper]",
-                      "    controllers: [smc, fsmc]", "    design:",
-                      "      factors: [{name: law, levels: [sign, fuzzy]}]",
+                      "    controllers: [smc, fsmc]",
+                      "    design:", "      factors: [{name: law, levels: [sign, fuzzy]}]",
                       "      cells: {smc: [sign], fsmc: [sign]}"}),
        "exp.yaml:8: studies[0].design.cells.fsmc: cell 'fsmc' has the same levels as 'smc'$"},
       {"design_gain_not_a_cell",
-       kHead + Lines({"studies:", "  - name: a", "    scenarios: [s1-paper]",
-                      "    controllers: [smc, fsmc]", "    design:",
-                      "      factors: [{name: law, levels: [sign, fuzzy]}]",
-                      "      cells: {smc: [sign], fsmc: [fuzzy]}", "      gain: {from: smc, to: pid}"}),
+       kHead +
+           Lines({"studies:", "  - name: a", "    scenarios: [s1-paper]",
+                  "    controllers: [smc, fsmc]",
+                  "    design:", "      factors: [{name: law, levels: [sign, fuzzy]}]",
+                  "      cells: {smc: [sign], fsmc: [fuzzy]}", "      gain: {from: smc, to: pid}"}),
        "exp.yaml:9: studies[0].design.gain.to: 'pid' is not a controller of this study; "
        "controllers: smc, fsmc$"},
       {"tuning_seed_not_held_out",
@@ -610,11 +613,10 @@ TEST(ReproduceExperiment, LoadsWithTheStudiesOfTheSpec) {
 
   std::vector<std::string> names;
   for (const auto& study : plan.studies) names.push_back(study.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"paper-comparison", "fair-comparison",
-                                             "tuned-comparison", "paper-mode", "trajectories",
-                                             "transient", "robustness", "ablations",
-                                             "dlsdf-variants", "sensing", "airframe",
-                                             "baselines"}));
+  EXPECT_EQ(names, (std::vector<std::string>{
+                       "paper-comparison", "fair-comparison", "tuned-comparison", "paper-mode",
+                       "trajectories", "transient", "robustness", "ablations", "dlsdf-variants",
+                       "sensing", "airframe", "baselines"}));
   // Groups: 3 + 2 (smc-do, fsmc-do) + 5 tuned + 2 paper mode + 2x3 + 3 + 4x3 + 1 (dlsdf-no-do)
   // + 3 dlsdf variants + 2 point-sampling + 3 realistic + 9 baselines.
   std::set<std::pair<std::string, std::string>> implied;
@@ -702,7 +704,7 @@ TEST(ReproduceExperiment, DesignsTuningAndComparability) {
   EXPECT_EQ(observer->values[0], "none");
   EXPECT_EQ(observer->values[2], "eso");
   EXPECT_EQ(row(study("paper-comparison"), "estimation.observer.kind"), nullptr);  // all preset
-  EXPECT_EQ(row(study("fair-comparison"), "effective.observer"), nullptr);          // all eso
+  EXPECT_EQ(row(study("fair-comparison"), "effective.observer"), nullptr);         // all eso
   EXPECT_NE(row(study("sensing"), "sensors.accel_averaging"), nullptr);
   EXPECT_NE(row(study("airframe"), "airframe.thrust_coeff"), nullptr);
   // The tuned study: five labels, the same objective and budget, training seeds held out.

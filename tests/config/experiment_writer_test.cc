@@ -130,8 +130,14 @@ Fixture MakeFixture() {
   f.plan.config_hash = "abc123";
   const std::vector<std::string> controllers = {"C-SMC", "C-FSMC", "C-DLSDF", "C-X"};
   for (const auto& c : controllers) f.plan.groups.push_back({"S1", c});
-  f.plan.studies.push_back(
-      {"paper-comparison", "Paper comparison on S1", {"S1"}, controllers, {0, 1, 2, 3}, {}, {}, {}});
+  f.plan.studies.push_back({"paper-comparison",
+                            "Paper comparison on S1",
+                            {"S1"},
+                            controllers,
+                            {0, 1, 2, 3},
+                            {},
+                            {},
+                            {}});
 
   f.summary.baseline = "C-SMC";
   f.summary.runs_planned = 12;
@@ -158,7 +164,8 @@ Fixture MakeFixture() {
   M(fsmc, "pe_delay_s").stats = Stats(3, 0.05, 0.04, 0.06, 0.06);
   M(fsmc, "control_energy_excess_tracking_pct").stats = Stats(3, 7.3, 7.1, 7.5, 7.5);
   M(fsmc, "steady_state_error_m").vs_baseline = PairedComparison{3, 0.172, 0.01, 0.15, 0.19, 0.0};
-  M(fsmc, "chattering_tracking_pct").vs_baseline = PairedComparison{3, -6.91, 0.1, -7.2, -6.62, 1.0};
+  M(fsmc, "chattering_tracking_pct").vs_baseline =
+      PairedComparison{3, -6.91, 0.1, -7.2, -6.62, 1.0};
 
   GroupSummary dlsdf = MakeGroup("S1", "C-DLSDF", 3);
   M(dlsdf, "deviation_count").stats = Stats(3, 0, 0, 0, 0);
@@ -172,7 +179,8 @@ Fixture MakeFixture() {
   M(dlsdf, "control_energy_excess_tracking_pct").stats = Stats(3, 7.4, 7.0, 7.8, 7.8);
   M(dlsdf, "steady_state_error_m").vs_baseline =
       PairedComparison{3, -0.053, 0.003, -0.06, -0.046, 1.0};
-  M(dlsdf, "chattering_tracking_pct").vs_baseline = PairedComparison{3, -6.75, 0.1, -7.0, -6.5, 1.0};
+  M(dlsdf, "chattering_tracking_pct").vs_baseline =
+      PairedComparison{3, -6.75, 0.1, -7.0, -6.5, 1.0};
 
   // One of three runs diverged: the two completed runs look perfect.
   GroupSummary x = MakeGroup("S1", "C-X", 3, 1);
@@ -469,13 +477,18 @@ TEST(SummaryMarkdown, Table6RowsPerController) {
                       "| `C-SMC` | 3 | 0 % (0/3) | 1.23 (in-loop mean; p99 5.60) | 7.40 ± 0.20 | "
                       "8.60 ± 0.40 | n/a | 0.115 ± 0.010 |"))
       << md;
-  EXPECT_TRUE(HasLine(md,
-                      "| `C-DLSDF` | 3 | 0 % (0/3) | 1.23 (in-loop mean; p99 5.60) | 0.650 ± 0.050 | "
-                      "7.40 ± 0.40 | n/a | 0.062 ± 0.010 |"));
+  EXPECT_TRUE(
+      HasLine(md,
+              "| `C-DLSDF` | 3 | 0 % (0/3) | 1.23 (in-loop mean; p99 5.60) | 0.650 ± 0.050 | "
+              "7.40 ± 0.40 | n/a | 0.062 ± 0.010 |"));
   EXPECT_TRUE(HasLine(md,
                       "| `C-X` | 3 | 33.3 % (1/3) | 1.23 (in-loop mean; p99 5.60) | 0.50 ± 0.10 | "
                       "5.0 ± 1.0 | n/a | 0.050 ± 0.010 |"));
   EXPECT_NE(md.find("depends on the machine"), std::string::npos);
+  // The summaries cite docs/model.md, never the specification (issue 16).
+  EXPECT_EQ(md.find("spec §"), std::string::npos);
+  EXPECT_EQ(md.find("spec's"), std::string::npos);
+  EXPECT_NE(md.find("docs/model.md §14"), std::string::npos);
 }
 
 TEST(SummaryMarkdown, Table2DecisionsPerController) {
@@ -499,7 +512,8 @@ TEST(SummaryMarkdown, Table2DecisionsPerController) {
       "n/a | FAIL |",
       "| Estimation delay below 0.1 s | `pe_delay_s` < 0.1 in every run where defined | PASS | "
       "PASS | PASS | FAIL |",
-      "| Control energy within 10 % of the ideal | mean `control_energy_excess_tracking_pct` < 10 | "
+      "| Control energy within 10 % of the ideal | mean `control_energy_excess_tracking_pct` < 10 "
+      "| "
       "PASS | PASS | PASS | PASS |",
   };
   const std::vector<std::string> lines = Lines(md);

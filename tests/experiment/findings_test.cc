@@ -215,8 +215,7 @@ TEST(Findings, MainEffectsAndAShapleySplitThatAddsUpToTheGain) {
   EXPECT_NEAR(s_obs->mean_diff, 0.5 * ((5.0 - 10.0) + (1.0 - 7.0)), 0.05);
   EXPECT_NEAR(s_law->mean_diff + s_obs->mean_diff, gain->mean_diff, 1e-12);
   EXPECT_NEAR(*s_law->share_pct + *s_obs->share_pct, 100.0, 1e-9);
-  const Finding* inter =
-      Find(f, FindingKind::kInteraction, "steady_state_error_m", "both", "ref");
+  const Finding* inter = Find(f, FindingKind::kInteraction, "steady_state_error_m", "both", "ref");
   ASSERT_NE(inter, nullptr);
   EXPECT_NEAR(inter->mean_diff, 1.0 - 7.0 - 5.0 + 10.0, 0.1);
 }
@@ -229,8 +228,8 @@ TEST(Findings, ThreeLevelFactorGivesEveryLevelPair) {
   d.gain_from = "s0";
   d.gain_to = "d1";
   fx.plan.studies[0].design = d;
-  const std::map<std::string, double> y = {{"s0", 9}, {"f0", 8}, {"d0", 8}, {"s1", 4}, {"f1", 2},
-                                           {"d1", 2}};
+  const std::map<std::string, double> y = {{"s0", 9}, {"f0", 8}, {"d0", 8},
+                                           {"s1", 4}, {"f1", 2}, {"d1", 2}};
   for (const auto& [c, v] : y) fx.Set(c, "chattering_tracking_pct", {v, v + 0.5});
   const std::vector<Finding> f = fx.Compute();
   std::size_t mains = 0;

@@ -1,8 +1,8 @@
 #include "rotorlab/sim/scenario.h"
 
-#include "rotorlab/sim/gain_check.h"
-
 #include <gtest/gtest.h>
+
+#include "rotorlab/sim/gain_check.h"
 
 namespace rotorlab {
 namespace {
