@@ -104,6 +104,8 @@ std::string Noun(std::string_view metric) {
   return it != kNouns.end() ? std::string(it->second) : fmt::format("`{}`", metric);
 }
 
+bool Detectable(const json& f);
+
 // "−0.241 m [−0.262, −0.220]" (the interval at its own precision; no interval for n = 1).
 std::string DeltaText(const json& f) {
   const std::string metric = f.value("metric", "");
@@ -111,8 +113,21 @@ std::string DeltaText(const json& f) {
   const double mean = f.value("mean_diff", 0.0);
   const std::string unit = DiffUnit(metric);
   if (f.value("identical", false)) return "exactly 0";
-  const md::DiffText d = md::Diff(mean, ci.low, ci.high);
-  std::string out = d.mean.starts_with('-') || d.mean == "0" ? d.mean : "+" + d.mean;
+  md::DiffText d = md::Diff(mean, ci.low, ci.high);
+  // A difference the interval cannot tell from 0 is shown at the precision of the values (four
+  // significant digits of the larger mean), not at the interval's, which for nearly identical
+  // runs would be round-off (Δ 0.0000 m [−0.0000, 0.0000] rather than −1.01e-16 m [...]).
+  const double scale = std::max(std::abs(f.value("mean_a", 0.0)), std::abs(f.value("mean_b", 0.0)));
+  if (!Detectable(f) && ci.low && ci.high && scale > 0.0 && std::isfinite(scale)) {
+    const int decimals = std::clamp(2 - static_cast<int>(std::floor(std::log10(scale))), 0, 6);
+    const std::optional<int> ci_decimals = md::CiDecimals(0.5 * (*ci.high - *ci.low));
+    if (!ci_decimals || *ci_decimals > decimals) {
+      d = {md::Fixed(mean, decimals),
+           fmt::format(" [{}, {}]", md::Fixed(*ci.low, decimals), md::Fixed(*ci.high, decimals))};
+    }
+  }
+  const bool zero = d.mean.find_first_not_of("0.") == std::string::npos;
+  std::string out = d.mean.starts_with('-') || zero ? d.mean : "+" + d.mean;
   if (!unit.empty()) out += " " + unit;
   out += d.interval;
   return out;
@@ -190,8 +205,8 @@ std::string DetectableItem(const json& f) {
 
 std::string UndetectableItem(const json& f) {
   if (f.value("n", std::size_t{0}) < 2) {
-    return fmt::format("{} (Δ {}, one seed only: no interval, no claim)",
-                       Noun(f.value("metric", "")), DeltaText(f));
+    return fmt::format("{} (Δ {}, one seed only: no interval)", Noun(f.value("metric", "")),
+                       DeltaText(f));
   }
   return fmt::format("{} (Δ {})", Noun(f.value("metric", "")), DeltaText(f));
 }
@@ -258,6 +273,13 @@ std::string PairSentence(const PairFindings& pair) {
         a, b, n);
   }
   std::string s;
+  const bool one_seed = std::all_of(p.items.begin(), p.items.end(), [](const json* f) {
+    return f->value("n", std::size_t{0}) < 2;
+  });
+  if (one_seed) {
+    return fmt::format("{} and {} have one common seed only, so nothing is claimed: {}.", a, b,
+                       JoinList(none));
+  }
   if (!p.any_detectable) {
     s = fmt::format("{} and {} are indistinguishable on every headline metric ({}): {}", a, b, n,
                     JoinList(none));
@@ -831,7 +853,8 @@ json DifferencesFromPaperToJson(const ExperimentPlan& plan) {
                                        Fmt(a.motor_time_constant_s))
                          : std::string("off"),
        "docs/model.md §2.2 (measured together with the true state: paper mode changes both)",
-       {"effective.motor_lag", "plant.motor_lag", "paper_mode", "effective.state_source"},
+       {"effective.motor_lag", "effective.motor_model", "plant.motor_lag", "paper_mode",
+        "effective.state_source"},
        ""},
       {"state the baselines see",
        "unclear whether C-SMC and C-FSMC use the estimator (open question Q1)",
@@ -850,7 +873,9 @@ json DifferencesFromPaperToJson(const ExperimentPlan& plan) {
        "warnings)",
        {"controller.x", "controller.y", "controller.z", "controller.roll", "controller.pitch",
         "controller.yaw"},
-       "not measured: no study compares a controller with itself at other gains"},
+       "not measured as a paired comparison (no study runs a controller at two sets of gains); "
+       "tuned-comparison gives each tuned controller's objective on its training seeds at the "
+       "default gains and at the tuned ones"},
       {"disturbance magnitudes",
        "a random disturbance from 25 s, amplitudes not given",
        "D1: μ = (0.5, −0.4, −0.6) m/s², σ = 0.4 m/s² held 0.1 s, low-passed τ = 0.3 s",

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "rotorlab/io/file_writer.h"
+#include "rotorlab/io/findings_writer.h"
 #include "rotorlab/metrics/run_metrics.h"
 
 namespace rotorlab::io {
@@ -687,6 +688,95 @@ TEST(ExperimentOutputDoc, NamesEveryJsonKeyAndCsvColumn) {
         "Control energy within 10 % of the ideal"}) {
     EXPECT_NE(doc.find(requirement), std::string::npos) << requirement;
   }
+}
+
+}  // namespace
+}  // namespace rotorlab::io
+
+// ---------------------------------------------------------------- findings text (issue 16)
+
+namespace rotorlab::io {
+namespace {
+
+Finding PairFinding(std::string_view metric, std::string a, std::string b, double mean_diff,
+                    double low, double high, double mean_a, double mean_b, Verdict v) {
+  Finding f;
+  f.study = "s";
+  f.scenario = "S1";
+  f.metric = metric;
+  f.a = std::move(a);
+  f.b = std::move(b);
+  f.n = 10;
+  f.mean_diff = mean_diff;
+  f.ci95_low = low;
+  f.ci95_high = high;
+  f.mean_a = mean_a;
+  f.mean_b = mean_b;
+  f.verdict = v;
+  f.wins_a = v == Verdict::kABetter ? 10 : 0;
+  f.wins_b = v == Verdict::kBBetter ? 10 : 0;
+  return f;
+}
+
+json FindingsSummary(const std::vector<Finding>& findings) {
+  json summary = json::object();
+  summary["studies"] = json::array(
+      {{{"name", "s"},
+        {"scenarios", {"S1"}},
+        {"controllers", {"smc", "fsmc", "dlsdf"}},
+        {"design", nullptr},
+        {"tuning", nullptr},
+        {"comparability",
+         {{"effective.observer", {{"smc", "none"}, {"fsmc", "none"}, {"dlsdf", "eso"}}},
+          {"controller.name", {{"smc", "smc"}, {"fsmc", "fsmc"}, {"dlsdf", "dlsdf"}}}}}}});
+  summary["findings"] = FindingsToJson(findings);
+  summary["switching_gain_warnings"] = json::array();
+  return summary;
+}
+
+TEST(FindingsMarkdown, StrongestFirstFlippedToTheBetterSideAndHonestAboutNoise) {
+  std::vector<Finding> f = {
+      // smc − dlsdf: dlsdf much better on chattering, smc slightly better on overshoot-free SSE.
+      PairFinding("chattering_tracking_pct", "smc", "dlsdf", 6.4, 6.2, 6.5, 7.0, 0.6,
+                  Verdict::kBBetter),
+      PairFinding("steady_state_error_m", "smc", "dlsdf", -0.01, -0.015, -0.005, 0.05, 0.06,
+                  Verdict::kABetter),
+      // fsmc − dlsdf: round-off apart.
+      PairFinding("steady_state_error_m", "fsmc", "dlsdf", -1e-16, -7e-16, 5e-16, 0.0457, 0.0457,
+                  Verdict::kNoDifference),
+  };
+  Finding same =
+      PairFinding("deviated_time_s", "fsmc", "dlsdf", 0, 0, 0, 0, 0, Verdict::kNoDifference);
+  same.identical = true;
+  f.push_back(same);
+  Finding one = PairFinding("rmse_pos_tracking_m", "smc", "fsmc", 0.1, 0, 0, 0.2, 0.1,
+                            Verdict::kNoDifference);
+  one.n = 1;
+  one.ci95_low.reset();
+  one.ci95_high.reset();
+  f.push_back(one);
+  const std::string md = FormatStudyPreambleMarkdown(FindingsSummary(f), "s");
+  // The pair's subject is the side that is better on its strongest difference, Δ read that way.
+  EXPECT_NE(md.find("* `dlsdf` has lower chattering (Δ -6.40 pp [-6.50, -6.20], -91 %; lower on "
+                    "10/10 seeds) than `smc`"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("but higher steady-state error (Δ +0.0100 m [0.0050, 0.0150]"),
+            std::string::npos)
+      << md;
+  // Indistinguishable: at the values' precision, with "identical" said as such.
+  EXPECT_NE(md.find("`fsmc` and `dlsdf` are indistinguishable on every headline metric (n = 10): "
+                    "steady-state error (Δ 0.0000 m [0.0000, 0.0000]); identical on every seed "
+                    "in time deviated."),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("`smc` and `fsmc` have one common seed only, so nothing is claimed: tracking "
+                    "RMSE (Δ +0.100 m, one seed only: no interval)."),
+            std::string::npos)
+      << md;
+  // The comparability table shows the observer the presets give.
+  EXPECT_NE(md.find("| `effective.observer` | none | none | eso |"), std::string::npos) << md;
+  EXPECT_TRUE(FormatStudyPreambleMarkdown(FindingsSummary(f), "no-such-study").empty());
 }
 
 }  // namespace
