@@ -121,6 +121,9 @@ struct ExperimentPlan {
   // Identifies the resolved runs (every run's resolved scenario text and labels); --resume only
   // reuses results written under the same hash.
   std::string config_hash;
+  // False for a plan rebuilt without its scenarios (a sweep's plan.json, `rotorlab merge`): the
+  // runs' params are then defaults, and nothing may be read from them.
+  bool params_resolved = true;
 };
 
 }  // namespace rotorlab

@@ -781,8 +781,10 @@ json SummaryToJson(const ExperimentPlan& plan, const ExperimentSummary& summary)
   }
   out["studies"] = std::move(studies);
   out["findings"] = FindingsToJson(summary.findings);
-  out["switching_gain_warnings"] = GainWarningsToJson(plan);
-  out["differences_from_paper"] = DifferencesFromPaperToJson(plan);
+  // A plan rebuilt without its scenarios (rotorlab merge) cannot say what the runs used.
+  out["switching_gain_warnings"] = plan.params_resolved ? GainWarningsToJson(plan) : json::array();
+  out["differences_from_paper"] =
+      plan.params_resolved ? DifferencesFromPaperToJson(plan) : json::array();
 
   const std::span<const MetricInfo> table = MetricTable();
   json groups = json::array();
@@ -1148,6 +1150,7 @@ SweepPlan SweepPlanFromJson(const json& in) {
   }
   SweepPlan sweep;
   ExperimentPlan& plan = sweep.plan;
+  plan.params_resolved = false;
   plan.name = PlanString(in, "name");
   plan.description = PlanString(in, "description");
   plan.config_hash = PlanString(in, "config_hash");

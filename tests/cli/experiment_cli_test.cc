@@ -121,6 +121,11 @@ TEST_F(ExperimentCli, TunedStudyAndDesignGiveFindings) {
   EXPECT_NE(md.find("**Tuning**"), std::string::npos);
   EXPECT_NE(md.find("## Differences from the paper"), std::string::npos);
   EXPECT_NE(md.find("Switching gain below the disturbance bound"), std::string::npos);
+  // --resume reads the tuned values back (same config hash) instead of searching again.
+  const Result again = Run("run " + exp.string() + " --out " + out.string() + " --resume");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("tuned values read back"), std::string::npos) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(ReadFile(out / "summary.json"))["findings"], summary["findings"]);
   // A sweep refuses a tuned study.
   const Result s = Run("sweep " + exp.string() + " --seeds 1 --out " + (dir_ / "sw").string());
   EXPECT_EQ(s.exit_code, 2);
