@@ -15,8 +15,10 @@ configure: setup
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# The main job on its embedded default scenario: the helix with the paper's random disturbance.
-run: build
+# The main job (the paper's experiments, embedded in the binary). It needs only the CLI, so it
+# builds that target alone, not the test executables (`make build` and `make test` build all).
+run: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS) --target rotorlab
 	@mkdir -p results
 	$(BUILD_DIR)/bin/rotorlab reproduce --overwrite --out results
 
