@@ -24,13 +24,11 @@ SlidingModeController::SlidingModeController(const SlidingModeParams& params,
       reaching_{params.reaching, params.t_norm, params.alpha},
       limits_{params.max_tilt_rad, params.min_vertical_accel_g, params.min_cos_tilt},
       gains_{params.x, params.y, params.z, params.roll, params.pitch, params.yaw},
-      roll_filter_(params.command_filter_omega_radps, params.command_filter_zeta),
-      pitch_filter_(params.command_filter_omega_radps, params.command_filter_zeta) {
-  const QuadrotorParams& m = context_.model;
-  const Vec3& J = m.inertia_kgm2;
-  const double l = m.arm_length_m;
-  b_ = {1.0, 1.0, 1.0, l / J.x(), l / J.y(), 1.0 / J.z()};
-  coupling_ = Vec3((J.y() - J.z()) / J.x(), (J.z() - J.x()) / J.y(), (J.x() - J.y()) / J.z());
+      inner_(
+          params.command_filter_omega_radps, params.command_filter_zeta,
+          laws::CalcAttitudeChannelModel(context.model.inertia_kgm2, context.model.arm_length_m)) {
+  const Vec3& b_att = inner_.model().b;
+  b_ = {1.0, 1.0, 1.0, b_att.x(), b_att.y(), b_att.z()};
   if (params_.surface_from_lqr) {
     for (int i = 0; i < 3; ++i) {
       gains_[i].lambda = laws::SlidingSlopeFromLqrWeight(b_[i], params_.lqr_q_position[i]);
@@ -51,12 +49,10 @@ void SlidingModeController::DoReset() {
     scales_[c] = laws::CalcReachingScales(reaching_, gains_[c]);
   }
   position_error_m_ = 0.0;
-  roll_filter_.Reset();
-  pitch_filter_.Reset();
+  inner_.Reset();
   channels_.fill(laws::ChannelResult{});
   setpoint_ = laws::AttitudeSetpoint{0.0, 0.0, context_.model.gravity_mps2};
   exact_thrust_N_ = context_.model.hover_thrust_N();
-  roll_cmd_ = pitch_cmd_ = laws::FilteredCommand{};
   has_setpoint_ = false;
 }
 
@@ -115,13 +111,10 @@ Command SlidingModeController::DoCompute(const ControlInput& in) {
 
   const StateEstimate& x = in.state;
   const double h = context_.inner_dt_s;
-  roll_cmd_ = roll_filter_.Step(setpoint_.phi_d, h);
-  pitch_cmd_ = pitch_filter_.Step(setpoint_.theta_d, h);
-
   // One evaluation of the measured attitude's trigonometry for W(η̂) and the thrust compensation.
   const laws::AttitudeTrig trig = laws::CalcAttitudeTrig(x.euler);
-  const laws::AttitudeChannelErrors err = laws::CalcAttitudeChannelErrors(
-      x.euler, trig, x.w_B, roll_cmd_, pitch_cmd_, in.ref, coupling_);
+  const laws::AttitudeChannelErrors err =
+      inner_.Step(setpoint_.phi_d, setpoint_.theta_d, x.euler, trig, x.w_B, in.ref, h);
   const Vec3& f = err.f;
   const Vec3& e = err.e;
   const Vec3& e_dot = err.e_dot;
@@ -143,8 +136,7 @@ Command SlidingModeController::DoCompute(const ControlInput& in) {
                      ? exact_thrust_N_
                      : laws::TiltCompensatedThrustFromCos(model.mass_kg, setpoint_.vertical_accel,
                                                           trig.cf, trig.ct, limits_.min_cos_tilt);
-  const double l = model.arm_length_m;
-  cmd.tau_B = Vec3(l * u.x(), l * u.y(), u.z());
+  cmd.tau_B = inner_.model().BodyTorque(u);
   return cmd;
 }
 

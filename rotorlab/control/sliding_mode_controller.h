@@ -27,6 +27,7 @@
 #include <string_view>
 
 #include "rotorlab/control/controller.h"
+#include "rotorlab/control/laws/attitude_errors.h"
 #include "rotorlab/control/laws/command_filter.h"
 #include "rotorlab/control/laws/sliding_law.h"
 #include "rotorlab/control/laws/tanh_mapping.h"
@@ -53,8 +54,8 @@ class SlidingModeController : public Controller {
   // φ_d, θ_d and w of the last outer tick.
   const laws::AttitudeSetpoint& attitude_setpoint() const { return setpoint_; }
   // Filtered roll and pitch references of the last inner tick.
-  const laws::FilteredCommand& roll_command() const { return roll_cmd_; }
-  const laws::FilteredCommand& pitch_command() const { return pitch_cmd_; }
+  const laws::FilteredCommand& roll_command() const { return inner_.roll_command(); }
+  const laws::FilteredCommand& pitch_command() const { return inner_.pitch_command(); }
 
  protected:
   // For the named families: params with the reaching law replaced by `reaching`.
@@ -84,15 +85,13 @@ class SlidingModeController : public Controller {
   std::array<SlidingChannelGains, kSlidingChannelCount> gains_;
   // CalcReachingScales of gains_[c], kept in step with every change of the gains.
   std::array<laws::ReachingScales, kSlidingChannelCount> scales_;
-  std::array<double, kSlidingChannelCount> b_;
-  Vec3 coupling_;  // (a1, a2, a3)
+  std::array<double, kSlidingChannelCount> b_;  // 1, 1, 1, then the attitude model's b
 
   // State (restored by Reset()).
-  laws::CommandFilter roll_filter_, pitch_filter_;
+  laws::AttitudeInnerLoop inner_;  // command filters, attitude channel model and errors
   std::array<laws::ChannelResult, kSlidingChannelCount> channels_{};
   laws::AttitudeSetpoint setpoint_;
   double exact_thrust_N_ = 0.0;  // U1 of the exact-inverse mapping (outer rate)
-  laws::FilteredCommand roll_cmd_, pitch_cmd_;
   bool has_setpoint_ = false;
   double position_error_m_ = 0.0;  // ‖p_d − p̂‖ of the last outer tick (adaptation guard)
 };

@@ -32,6 +32,7 @@
 #include <string_view>
 
 #include "rotorlab/control/controller.h"
+#include "rotorlab/control/laws/attitude_errors.h"
 #include "rotorlab/control/laws/command_filter.h"
 #include "rotorlab/control/laws/tanh_mapping.h"
 #include "rotorlab/control/super_twisting_params.h"
@@ -75,8 +76,8 @@ class SuperTwistingController final : public Controller {
   const SuperTwistingParams& params() const { return params_; }
   const SuperTwistingChannel& channel(Channel c) const { return channels_[c]; }
   const laws::AttitudeSetpoint& attitude_setpoint() const { return setpoint_; }
-  const laws::FilteredCommand& roll_command() const { return roll_cmd_; }
-  const laws::FilteredCommand& pitch_command() const { return pitch_cmd_; }
+  const laws::FilteredCommand& roll_command() const { return inner_.roll_command(); }
+  const laws::FilteredCommand& pitch_command() const { return inner_.pitch_command(); }
 
  private:
   Command DoCompute(const ControlInput& input) override;
@@ -89,14 +90,11 @@ class SuperTwistingController final : public Controller {
   SuperTwistingParams params_;
   ControllerContext context_;
   laws::TiltMappingLimits limits_;
-  Vec3 b_att_;     // (l/J_φ, l/J_θ, 1/J_ψ)
-  Vec3 coupling_;  // (a1, a2, a3)
 
   // State (restored by Reset()).
+  laws::AttitudeInnerLoop inner_;  // command filters, attitude channel model and errors
   std::array<SuperTwistingChannel, 6> channels_;
-  laws::CommandFilter roll_filter_, pitch_filter_;
   laws::AttitudeSetpoint setpoint_;
-  laws::FilteredCommand roll_cmd_, pitch_cmd_;
   bool has_setpoint_ = false;
 };
 

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "rotorlab/control/controller_registry.h"
+#include "rotorlab/control/laws/attitude_errors.h"
 #include "rotorlab/core/rotation.h"
 #include "rotorlab/estimation/acceleration.h"
 
@@ -189,11 +190,9 @@ void Simulation::RunOuterEstimation(double t, const Vec3& f_B_true,
 void Simulation::RunAttitudeObserver() {
   if (observers_.kind() == ObserverKind::kNone) return;
   const Vec3& J = controller_model_.inertia_kgm2;
+  // The attitude channels' known coupling f_c(η̇) of the controller's model, as the cascades use it.
   const Vec3 eta_dot = EulerRateMatrix(euler_seen_) * w_seen_B_;
-  const Vec3 coupling((J.y() - J.z()) / J.x(), (J.z() - J.x()) / J.y(), (J.x() - J.y()) / J.z());
-  const Vec3 f_att(coupling.x() * eta_dot.y() * eta_dot.z(),
-                   coupling.y() * eta_dot.x() * eta_dot.z(),
-                   coupling.z() * eta_dot.x() * eta_dot.y());
+  const Vec3 f_att = laws::CalcEulerCoupling(laws::CalcEulerCouplingCoefficients(J), eta_dot);
   const Vec3 u_mod = applied_hat_.tau_B.cwiseQuotient(J);
   observers_.UpdateAttitude(euler_seen_, f_att, u_mod, inner_dt_);
 }

@@ -6,6 +6,14 @@
 
 namespace rotorlab::laws {
 
+AttitudeChannelModel CalcAttitudeChannelModel(const Vec3& J, double arm_length_m) {
+  AttitudeChannelModel m;
+  m.b = Vec3(arm_length_m / J.x(), arm_length_m / J.y(), 1.0 / J.z());
+  m.coupling = CalcEulerCouplingCoefficients(J);
+  m.arm_length_m = arm_length_m;
+  return m;
+}
+
 AttitudeTrig CalcAttitudeTrig(const Vec3& euler) {
   AttitudeTrig t;
   t.cf = std::cos(euler.x());
@@ -36,8 +44,7 @@ AttitudeChannelErrors CalcAttitudeChannelErrors(const Vec3& euler, const Attitud
   // clang-format on
   const Vec3 eta_dot = W * w_B;
   AttitudeChannelErrors out;
-  out.f = Vec3(coupling.x() * eta_dot.y() * eta_dot.z(), coupling.y() * eta_dot.x() * eta_dot.z(),
-               coupling.z() * eta_dot.x() * eta_dot.y());
+  out.f = CalcEulerCoupling(coupling, eta_dot);
   const Vec3 r(roll.x, pitch.x, ref.yaw);
   const Vec3 r_dot(roll.x_dot, pitch.x_dot, ref.yaw_rate);
   out.r_ddot = Vec3(roll.x_ddot, pitch.x_ddot, ref.yaw_acc);
@@ -45,6 +52,20 @@ AttitudeChannelErrors CalcAttitudeChannelErrors(const Vec3& euler, const Attitud
   out.e.z() = WrapAngle(out.e.z());
   out.e_dot = r_dot - eta_dot;
   return out;
+}
+
+void AttitudeInnerLoop::Reset() {
+  roll_filter_.Reset();
+  pitch_filter_.Reset();
+  roll_cmd_ = pitch_cmd_ = FilteredCommand{};
+}
+
+AttitudeChannelErrors AttitudeInnerLoop::Step(double phi_d, double theta_d, const Vec3& euler,
+                                              const AttitudeTrig& trig, const Vec3& w_B,
+                                              const Reference& ref, double h) {
+  roll_cmd_ = roll_filter_.Step(phi_d, h);
+  pitch_cmd_ = pitch_filter_.Step(theta_d, h);
+  return CalcAttitudeChannelErrors(euler, trig, w_B, roll_cmd_, pitch_cmd_, ref, model_.coupling);
 }
 
 }  // namespace rotorlab::laws
