@@ -10,6 +10,7 @@
 #include "rotorlab/control/laws/attitude_errors.h"
 #include "rotorlab/control/laws/phase_plane.h"
 #include "rotorlab/core/rotation.h"
+#include "rotorlab/dynamics/plant.h"
 
 namespace rotorlab::laws {
 namespace {
@@ -273,6 +274,92 @@ TEST(AttitudeErrors, SharedTrigonometryGivesTheEulerRateMatrixBits) {
       }
     }
   }
+}
+
+// The Euler-rate coupling of the attitude channels: the design model's J⁻¹(−ω × Jω) with the
+// Euler rates in the body-rate slot (dynamics/plant.h), zero unless two rates are non-zero, and of
+// the sign of (J_θ − J_ψ) θ̇ψ̇ etc.
+TEST(AttitudeChannelModel, CouplingIsTheDesignModelsGyroscopicTerm) {
+  const QuadrotorParams params;
+  const Vec3& J = params.inertia_kgm2;
+  const Vec3 a = CalcEulerCouplingCoefficients(J);
+  EXPECT_EQ(a, Vec3((J.y() - J.z()) / J.x(), (J.z() - J.x()) / J.y(), (J.x() - J.y()) / J.z()));
+  // The default airframe is symmetric (J_φ = J_θ < J_ψ): a1 = −a2 < 0, a3 = 0.
+  EXPECT_LT(a.x(), 0.0);
+  EXPECT_EQ(a.y(), -a.x());
+  EXPECT_EQ(a.z(), 0.0);
+  for (const Vec3& eta_dot : {Vec3(1.3, 0, 0), Vec3(0, -0.7, 0), Vec3(0, 0, 2.0)}) {
+    EXPECT_EQ(CalcEulerCoupling(a, eta_dot), Vec3::Zero());
+  }
+  const Vec3 f = CalcEulerCoupling(Vec3(2.0, -3.0, 0.5), Vec3(0.5, 0.25, -4.0));
+  EXPECT_EQ(f, Vec3(2.0 * 0.25 * -4.0, -3.0 * 0.5 * -4.0, 0.5 * 0.5 * 0.25));
+
+  const QuadrotorPlant design(params, PlantOptions{PlantModel::kDesign, false});
+  StateVector x = design.HoverState();
+  const Vec3 eta_dot(0.4, -0.9, 1.7);
+  BodyRate(x) = eta_dot;
+  PlantInput hover;
+  hover.rotor_speed_cmd = RotorSpeed(x);
+  const Vec3 w_dot = BodyRate(design.CalcDerivatives(x, hover));
+  const Vec3 coupling = CalcEulerCoupling(a, eta_dot);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(coupling[i], w_dot[i], 1e-14);
+}
+
+TEST(AttitudeChannelModel, InputGainsAndTorquesAreTheAirframes) {
+  const Vec3 J(0.02, 0.03, 0.05);
+  const double l = 0.2;
+  const AttitudeChannelModel m = CalcAttitudeChannelModel(J, l);
+  EXPECT_EQ(m.b, Vec3(l / J.x(), l / J.y(), 1.0 / J.z()));
+  EXPECT_EQ(m.coupling, CalcEulerCouplingCoefficients(J));
+  const Vec3 u(1.5, -2.0, 0.3);  // U2, U3, U4
+  const Vec3 tau = m.BodyTorque(u);
+  EXPECT_EQ(tau, Vec3(l * 1.5, l * -2.0, 0.3));
+  // b u is the angular acceleration J⁻¹ τ the torque gives.
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(m.b[i] * u[i], tau[i] / J[i], 1e-13);
+}
+
+// AttitudeInnerLoop is the two command filters followed by CalcAttitudeChannelErrors, bit for bit,
+// and Reset() returns it to its constructed state.
+TEST(AttitudeInnerLoop, IsTheFiltersThenTheChannelErrors) {
+  const AttitudeChannelModel model = CalcAttitudeChannelModel(Vec3(0.0652, 0.0652, 0.12), 0.25);
+  AttitudeInnerLoop loop(20.0, 1.0, model);
+  CommandFilter roll(20.0, 1.0), pitch(20.0, 1.0);
+  Reference ref;
+  ref.yaw = 0.3;
+  ref.yaw_rate = -0.1;
+  ref.yaw_acc = 0.02;
+  const double h = 0.002;
+  const auto run = [&](AttitudeInnerLoop& l) {
+    for (int k = 0; k < 50; ++k) {
+      const Vec3 euler(0.01 * k, -0.02, 0.3 + 0.001 * k), w_B(0.2, -0.1, 0.05 * k);
+      const double phi_d = 0.1, theta_d = -0.05 * (k % 7);
+      const AttitudeChannelErrors got =
+          l.Step(phi_d, theta_d, euler, CalcAttitudeTrig(euler), w_B, ref, h);
+      const FilteredCommand r = roll.Step(phi_d, h), p = pitch.Step(theta_d, h);
+      const AttitudeChannelErrors want =
+          CalcAttitudeChannelErrors(euler, w_B, r, p, ref, model.coupling);
+      ASSERT_EQ(got.e, want.e);
+      ASSERT_EQ(got.e_dot, want.e_dot);
+      ASSERT_EQ(got.r_ddot, want.r_ddot);
+      ASSERT_EQ(got.f, want.f);
+      ASSERT_EQ(l.roll_command().x, r.x);
+      ASSERT_EQ(l.pitch_command().x_ddot, p.x_ddot);
+    }
+  };
+  run(loop);
+  loop.Reset();
+  roll.Reset();
+  pitch.Reset();
+  EXPECT_EQ(loop.roll_command().x_dot, 0.0);
+  run(loop);
+
+  // At rest on a level, zero-yaw reference every error is zero.
+  AttitudeInnerLoop rest(20.0, 1.0, model);
+  const AttitudeChannelErrors e = rest.Step(0.0, 0.0, Vec3::Zero(), CalcAttitudeTrig(Vec3::Zero()),
+                                            Vec3::Zero(), Reference{}, h);
+  EXPECT_EQ(e.e, Vec3::Zero());
+  EXPECT_EQ(e.e_dot, Vec3::Zero());
+  EXPECT_EQ(e.f, Vec3::Zero());
 }
 
 // ---- T-C4: vectorial distances ----
