@@ -11,6 +11,7 @@ rotorlab_add_module(control
           super_twisting_controller.cc
           super_twisting_params.cc
           laws/attitude_errors.cc
+          laws/attitude_geometry.cc
           laws/command_filter.cc
           laws/linear_analysis.cc
           laws/lqr_design.cc
@@ -18,5 +19,6 @@ rotorlab_add_module(control
           laws/riccati.cc
           laws/sliding_law.cc
           laws/tanh_mapping.cc
+          laws/thrust_vector.cc
   DEPS core dynamics fuzzy)
 rotorlab_sanitizer_compile_fast(laws/riccati.cc laws/linear_analysis.cc)

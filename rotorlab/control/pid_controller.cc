@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rotorlab/control/pd_controller.h"
+#include "rotorlab/control/laws/attitude_geometry.h"
+#include "rotorlab/control/laws/thrust_vector.h"
 #include "rotorlab/core/rotation.h"
 
 namespace rotorlab {
@@ -13,47 +14,7 @@ double LowPassCoefficient(double dt, double cutoff_hz) {
   return dt / (dt + 1.0 / (2.0 * kPi * cutoff_hz));
 }
 
-Eigen::Quaterniond Canonical(const Eigen::Quaterniond& q) {
-  return q.w() < 0.0 ? Eigen::Quaterniond(-q.w(), -q.x(), -q.y(), -q.z()) : q;
-}
-
 }  // namespace
-
-Vec3 AttitudeRateSetpoint(const Eigen::Quaterniond& q, const Eigen::Quaterniond& q_d,
-                          const Vec3& gain, double yaw_weight) {
-  const Vec3 z_W = q * Vec3::UnitZ();
-  const Vec3 z_d_W = q_d * Vec3::UnitZ();
-  // The attitude that has the desired thrust axis and is reached from q by a pure tilt.
-  const Eigen::Quaterniond q_red = Eigen::Quaterniond::FromTwoVectors(z_W, z_d_W) * q;
-  // What is left from there to q_d is a rotation about the (common) thrust axis: the yaw part.
-  const Eigen::Quaterniond q_mix = Canonical(q_red.conjugate() * q_d);
-  const double w = std::clamp(q_mix.w(), -1.0, 1.0);
-  const double z = std::clamp(q_mix.z(), -1.0, 1.0);
-  const Eigen::Quaterniond q_yaw(std::cos(yaw_weight * std::acos(w)), 0.0, 0.0,
-                                 std::sin(yaw_weight * std::asin(z)));
-  const Eigen::Quaterniond q_e = Canonical(q.conjugate() * (q_red * q_yaw));
-  Vec3 k = gain;
-  if (yaw_weight > 1e-4) k.z() /= yaw_weight;
-  return k.cwiseProduct(2.0 * q_e.vec());
-}
-
-LimitedThrust LimitThrustVector(const Vec3& f, double max_tilt_rad, double f_min, double f_max) {
-  LimitedThrust out;
-  out.f = f;
-  if (out.f.z() < f_min) {
-    out.f.z() = f_min;
-    out.vertical_at_min = true;
-  } else if (out.f.z() > f_max) {
-    out.f.z() = f_max;
-    out.vertical_at_max = true;
-  }
-  const double horizontal = out.f.head<2>().norm();
-  const double by_tilt = out.f.z() * std::tan(max_tilt_rad);
-  const double by_magnitude = std::sqrt(std::max(0.0, f_max * f_max - out.f.z() * out.f.z()));
-  const double max_horizontal = std::min(by_tilt, by_magnitude);
-  if (horizontal > max_horizontal) out.f.head<2>() *= max_horizontal / horizontal;
-  return out;
-}
 
 PidController::PidController(const PidParams& params, const ControllerContext& context)
     : params_(params), context_(context) {
@@ -112,7 +73,7 @@ void PidController::RunOuterLoop(const ControlInput& in) {
                     params_.velocity_d.cwiseProduct(in.ref.a_W - accel_filtered_) -
                     in.dhat.translational;
   const Vec3 f = a_sp + Vec3(0.0, 0.0, g);
-  const LimitedThrust lim = LimitThrustVector(f, params_.max_tilt_rad, f_min_, f_max_);
+  const laws::LimitedThrust lim = laws::LimitThrustVector(f, params_.max_tilt_rad, f_min_, f_max_);
 
   Vec3 e_int = e_v;
   if ((lim.vertical_at_max && e_v.z() > 0.0) || (lim.vertical_at_min && e_v.z() < 0.0)) {
@@ -127,7 +88,7 @@ void PidController::RunOuterLoop(const ControlInput& in) {
 
   thrust_sp_ = lim.f;
   thrust_N_ = context_.model.mass_kg * lim.f.norm();
-  q_d_ = Eigen::Quaterniond(RotationZYX(AttitudeFromThrustDirection(lim.f, in.ref.yaw)));
+  q_d_ = Eigen::Quaterniond(RotationZYX(laws::AttitudeFromThrustDirection(lim.f, in.ref.yaw)));
   has_setpoint_ = true;
 }
 
@@ -140,7 +101,7 @@ Command PidController::DoCompute(const ControlInput& in) {
   const Eigen::Quaterniond q(R);
 
   // Attitude P, plus the world yaw rate of the reference expressed in body axes.
-  rate_sp_ = AttitudeRateSetpoint(q, q_d_, attitude_gain_, params_.yaw_weight) +
+  rate_sp_ = laws::AttitudeRateSetpoint(q, q_d_, attitude_gain_, params_.yaw_weight) +
              R.row(2).transpose() * in.ref.yaw_rate;
   rate_sp_ = rate_sp_.cwiseMax(-params_.max_rate_radps).cwiseMin(params_.max_rate_radps);
 
@@ -153,8 +114,7 @@ Command PidController::DoCompute(const ControlInput& in) {
   const Vec3 e_w = rate_sp_ - x.w_B;
   const Vec3 alpha = params_.rate_p.cwiseProduct(e_w) + rate_int_ -
                      params_.rate_d.cwiseProduct(rate_dot_filtered_) - in.dhat.rotational;
-  const Vec3& J = context_.model.inertia_kgm2;
-  const Vec3 tau = J.cwiseProduct(alpha) + x.w_B.cross(J.cwiseProduct(x.w_B));
+  const Vec3 tau = laws::TorqueForAngularAcceleration(context_.model.inertia_kgm2, x.w_B, alpha);
 
   Command cmd;
   cmd.thrust_N = thrust_N_;

@@ -8,27 +8,29 @@
 //   v_sp = v_ref + K_p (p_ref − p),  |v_sp,xy| ≤ v_xy,max,  −v_down ≤ v_sp,z ≤ v_up
 //   â    = low-pass( (v − v_prev)/dt_o ),  cut-off velocity_d_cutoff_hz (0 on the first tick)
 //   a_sp = a_ref + K_v e_v + I_v + K_dv (a_ref − â) − d̂_trans,   e_v = v_sp − v       [m/s²]
-//   f    = a_sp + g e3 (specific force), then limited in this order:
+//   f    = a_sp + g e3 (specific force), then limited in this order (laws::LimitThrustVector):
 //          f_min ≤ f_z ≤ f_max;  |f_xy| ≤ f_z tan(tilt_max);  |f_xy| ≤ √(f_max² − f_z²)
 //          with f_min,max = {min,max}_thrust_frac · 4 F_rotor,max / m (the model's rotors)
 //   U1   = m |f_lim|   (held until the next outer tick; PX4 applies no tilt compensation)
-//   R_d  : z_B along f_lim, ZYX heading yaw_ref (AttitudeFromThrustDirection)
+//   R_d  : z_B along f_lim, ZYX heading yaw_ref (laws::AttitudeFromThrustDirection)
 //   anti-windup of I_v (I_v += K_iv e_int dt_o, then |I_v,i| ≤ limit_i):
 //          z: conditional integration, e_int,z = 0 while f_z is clamped and e_v,z pushes further;
 //          x, y: PX4's tracking anti-windup, e_int,xy = e_v,xy − (2/K_v)(f_xy − f_lim,xy).
 //   The D term differs from PX4 (which uses −K_dv â): on the error derivative a_ref − â it does not
 //   fight the acceleration feed-forward in steady tracking.
 // Inner loops, every tick (dt_i = ControllerContext::inner_dt_s):
-//   attitude P on the quaternion error with tilt priority (AttitudeRateSetpoint below), plus the
+//   attitude P on the quaternion error with tilt priority (laws::AttitudeRateSetpoint), plus the
 //   yaw-rate feed-forward R^T e3 ψ̇_ref; each component clamped to ±max_rate_radps;
 //   ω̇̂  = low-pass( (ω − ω_prev)/dt_i ),  cut-off rate_d_cutoff_hz
 //   α   = K_pω e_ω + I_ω − K_dω ω̇̂ − d̂_rot,  e_ω = ω_sp − ω                          [rad/s²]
-//   τ   = J α + ω × Jω, each axis clamped to what the model's rotors can give:
+//   τ   = J α + ω × Jω (laws::TorqueForAngularAcceleration), each axis clamped to what the model's
+//   rotors can give:
 //         l (F_max − F_min) for roll and pitch, 2 (K_d/K_t)(F_max − F_min) for yaw;
 //   anti-windup of I_ω: an axis does not integrate while its torque is clamped and e_ω pushes
 //   further (conditional integration), and |I_ω,i| ≤ limit_i.
 // At hover with a hover reference every term is exactly zero: U1 = m g, τ = 0. Thrust is never
-// negative (f_z ≥ f_min ≥ 0). Compute() allocates nothing.
+// negative (f_z ≥ f_min ≥ 0). Compute() allocates nothing. The pure pieces are in
+// laws/thrust_vector.h and laws/attitude_geometry.h; this class keeps the filters and integrators.
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -38,23 +40,6 @@
 #include "rotorlab/control/pid_params.h"
 
 namespace rotorlab {
-
-// PX4's attitude P law (AttitudeControl::update): the rate setpoint that turns q into q_d, the
-// tilt corrected first. q_red = (shortest rotation of the current thrust axis onto the desired one)
-// · q; the remaining yaw from q_red to q_d is scaled by yaw_weight ∈ [0, 1]; with q_e the error
-// from q to that target, ω_sp = K ⊙ 2 vec(q_e) (q_e with w ≥ 0), K_z divided by yaw_weight so that
-// the small-angle yaw gain stays K_z. Body axes, rad/s.
-Vec3 AttitudeRateSetpoint(const Eigen::Quaterniond& q, const Eigen::Quaterniond& q_d,
-                          const Vec3& gain, double yaw_weight);
-
-// The thrust-vector limits above: f_z into [f_min, f_max], then the tilt cap, then the horizontal
-// part shortened so that |f| ≤ f_max (vertical priority). f in m/s².
-struct LimitedThrust {
-  Vec3 f = Vec3::Zero();
-  bool vertical_at_min = false;
-  bool vertical_at_max = false;
-};
-LimitedThrust LimitThrustVector(const Vec3& f, double max_tilt_rad, double f_min, double f_max);
 
 class PidController final : public Controller {
  public:

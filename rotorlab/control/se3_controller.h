@@ -23,7 +23,7 @@
 //
 // Ω_d = (R_dᵀ Ṙ_d)^∨ and Ω̇_d = (R_dᵀ R̈_d)^∨ (skew part) are computed analytically, not by finite
 // differences: Ṙ_d and R̈_d follow from differentiating the normalisations of b_3d and b_1 by the
-// chain rule (DesiredAttitudeFromForce), given ψ̇_d, ψ̈_d and
+// chain rule (laws::DesiredAttitudeFromForce, laws/attitude_geometry.h), given ψ̇_d, ψ̈_d and
 //   Ḟ/m = j_d + K_x (v_d − v) + K_v (a_d − â)
 //   F̈/m = s_d + K_x (a_d − â) + K_v (j_d − ĵ)
 // where j_d, s_d are the reference's jerk and snap and the vehicle's acceleration and jerk are the
@@ -39,28 +39,16 @@
 // position law is cheap and the estimator already holds p̂, v̂ between its updates).
 // At hover with a hover reference F/m = g e3 exactly, so U1 = m g, R_d = I, Ω_d = 0 and M = 0.
 // Assumes |tilt| < 90° of the vehicle (the ZYX Euler input). Compute() allocates nothing.
+// The pure pieces (R_d and its rates, e_R, the rigid-body torque) are in laws/attitude_geometry.h.
 
 #include <memory>
 #include <string_view>
 
 #include "rotorlab/control/controller.h"
+#include "rotorlab/control/laws/attitude_geometry.h"
 #include "rotorlab/control/se3_params.h"
 
 namespace rotorlab {
-
-// R_d and its angular velocity and acceleration (in the R_d body frame) for the desired force F(t)
-// (any positive scale; needs |F| > 0 and F not horizontal) with derivatives F_dot, F_ddot and the
-// heading ψ(t), ψ̇, ψ̈.
-struct DesiredAttitude {
-  Mat3 R_d = Mat3::Identity();
-  Vec3 w_d = Vec3::Zero();      // Ω_d [rad/s]
-  Vec3 w_dot_d = Vec3::Zero();  // Ω̇_d [rad/s²]
-};
-DesiredAttitude DesiredAttitudeFromForce(const Vec3& F, const Vec3& F_dot, const Vec3& F_ddot,
-                                         double yaw, double yaw_rate, double yaw_acc);
-
-// e_R = ½ (R_dᵀ R − Rᵀ R_d)^∨.
-Vec3 AttitudeError(const Mat3& R, const Mat3& R_d);
 
 class GeometricSe3Controller final : public Controller {
  public:
@@ -69,7 +57,7 @@ class GeometricSe3Controller final : public Controller {
   const Se3Params& params() const { return params_; }
   // Values of the last Compute().
   const Vec3& desired_force_per_mass() const { return force_; }  // F/m [m/s²]
-  const DesiredAttitude& desired_attitude() const { return desired_; }
+  const laws::DesiredAttitude& desired_attitude() const { return desired_; }
   const Vec3& attitude_error() const { return e_R_; }
   const Vec3& rate_error() const { return e_W_; }
 
@@ -83,7 +71,7 @@ class GeometricSe3Controller final : public Controller {
   ControllerContext context_;
   // Diagnostics of the last call (restored by Reset(); the law itself keeps no state).
   Vec3 force_;
-  DesiredAttitude desired_;
+  laws::DesiredAttitude desired_;
   Vec3 e_R_, e_W_;
 };
 

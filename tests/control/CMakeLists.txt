@@ -16,10 +16,12 @@ rotorlab_add_test(test_control_lqr
                   SOURCES riccati_test.cc lqr_test.cc linear_analysis_test.cc
                   DEPS control sim LABELS unit)
 
-# Baseline controllers (pid, se3, stsmc): their pieces, sign conventions, hover, reset/clone, and a
-# 60-s closed loop on the default helix each (truth states, no noise; about a second in all).
+# Baseline controllers (pid, se3, stsmc) and their pure laws (laws/thrust_vector.h,
+# laws/attitude_geometry.h): sign conventions and limits, hover, reset/clone, and a 60-s closed loop
+# on the default helix each (truth states, no noise; about a second in all).
 rotorlab_add_test(test_control_baseline
-  SOURCES pid_controller_test.cc se3_controller_test.cc super_twisting_controller_test.cc
+  SOURCES baseline_laws_test.cc pid_controller_test.cc se3_controller_test.cc
+          super_twisting_controller_test.cc
   DEPS control sim LABELS unit)
 
 rotorlab_sanitizer_compile_fast(riccati_test.cc linear_analysis_test.cc)

@@ -1,22 +1,13 @@
 #include "rotorlab/control/pd_controller.h"
 
-#include <cmath>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "rotorlab/core/rotation.h"
 
 namespace rotorlab {
 namespace {
-
-TEST(AttitudeFromThrustDirection, RecoversTheThrustAxisAndHeading) {
-  for (double yaw : {-2.5, -0.3, 0.0, 1.0, 3.0}) {
-    const Vec3 f(1.5, -2.0, 9.0);
-    const Vec3 eta = AttitudeFromThrustDirection(f, yaw);
-    EXPECT_LT((ThrustDirectionW(eta) - f.normalized()).norm(), 1e-12);
-    EXPECT_NEAR(WrapAngle(eta.z() - yaw), 0.0, 1e-12);
-  }
-  EXPECT_LT(AttitudeFromThrustDirection(Vec3(0, 0, 1), 0.0).norm(), 1e-15);
-}
 
 TEST(CascadedPd, TiltIsCappedForAnyPositionError) {
   ControllerContext ctx;

@@ -47,73 +47,6 @@ TEST(Se3Controller, HoverGivesExactlyHoverThrustZeroAttitudeErrorAndZeroTorque) 
   EXPECT_LT(c.attitude_error().norm(), 1e-15);
 }
 
-TEST(Se3DesiredAttitude, ThrustAxisAlongTheForceAndZyxYawEqualsTheReference) {
-  for (double yaw : {-2.8, -0.4, 0.0, 0.9, 3.1}) {
-    const Vec3 F(1.5, -2.0, 9.0);
-    const DesiredAttitude d = DesiredAttitudeFromForce(F, Vec3::Zero(), Vec3::Zero(), yaw, 0, 0);
-    EXPECT_LT((d.R_d.transpose() * d.R_d - Mat3::Identity()).norm(), 1e-14);
-    EXPECT_NEAR(d.R_d.determinant(), 1.0, 1e-14);
-    EXPECT_LT((d.R_d.col(2) - F.normalized()).norm(), 1e-14);
-    // ZYX yaw of R_d: atan2(R10, R00).
-    EXPECT_NEAR(WrapAngle(std::atan2(d.R_d(1, 0), d.R_d(0, 0)) - yaw), 0.0, 1e-12);
-  }
-}
-
-TEST(Se3DesiredAttitude, TiltedForceGivesTheClosedFormAttitude) {
-  // F = (a, 0, g) at yaw 0: a pure pitch θ = atan(a/g). F = (0, a, g): a pure roll φ = −atan(a/g)
-  // (+φ tilts the thrust toward −y, spec §0). At yaw ψ the tilt is expressed in the heading frame.
-  const double g = 9.81, a = 3.0;
-  const DesiredAttitude pitch =
-      DesiredAttitudeFromForce(Vec3(a, 0, g), Vec3::Zero(), Vec3::Zero(), 0.0, 0, 0);
-  EXPECT_LT((pitch.R_d - RotationZYX(Vec3(0, std::atan(a / g), 0))).norm(), 1e-14);
-  const DesiredAttitude roll =
-      DesiredAttitudeFromForce(Vec3(0, a, g), Vec3::Zero(), Vec3::Zero(), 0.0, 0, 0);
-  EXPECT_LT((roll.R_d - RotationZYX(Vec3(-std::atan(a / g), 0, 0))).norm(), 1e-14);
-  const double psi = 0.7;
-  const Vec3 forward(std::cos(psi), std::sin(psi), 0.0);
-  const DesiredAttitude headed =
-      DesiredAttitudeFromForce(a * forward + Vec3(0, 0, g), Vec3::Zero(), Vec3::Zero(), psi, 0, 0);
-  EXPECT_LT((headed.R_d - RotationZYX(Vec3(0, std::atan(a / g), psi))).norm(), 1e-14);
-}
-
-TEST(Se3DesiredAttitude, AngularVelocityAndAccelerationMatchFiniteDifferences) {
-  // A smooth, non-trivial force and heading history.
-  auto F = [](double t) {
-    return Vec3(2.0 * std::sin(1.3 * t), -1.5 * std::cos(0.7 * t), 9.81 + std::sin(2.1 * t));
-  };
-  auto F_dot = [](double t) {
-    return Vec3(2.6 * std::cos(1.3 * t), 1.05 * std::sin(0.7 * t), 2.1 * std::cos(2.1 * t));
-  };
-  auto F_ddot = [](double t) {
-    return Vec3(-3.38 * std::sin(1.3 * t), 0.735 * std::cos(0.7 * t), -4.41 * std::sin(2.1 * t));
-  };
-  auto yaw = [](double t) { return 0.5 * std::sin(0.9 * t) + 0.3 * t; };
-  auto yaw_rate = [](double t) { return 0.45 * std::cos(0.9 * t) + 0.3; };
-  auto yaw_acc = [](double t) { return -0.405 * std::sin(0.9 * t); };
-  auto At = [&](double t) {
-    return DesiredAttitudeFromForce(F(t), F_dot(t), F_ddot(t), yaw(t), yaw_rate(t), yaw_acc(t));
-  };
-  const double h = 1e-5;
-  for (double t : {0.0, 0.8, 2.5, 4.1}) {
-    const DesiredAttitude d = At(t);
-    const Mat3 R_dot = (At(t + h).R_d - At(t - h).R_d) / (2.0 * h);
-    EXPECT_LT((d.w_d - Vee(d.R_d.transpose() * R_dot)).norm(), 1e-8) << t;
-    const Vec3 w_dot = (At(t + h).w_d - At(t - h).w_d) / (2.0 * h);
-    EXPECT_LT((d.w_dot_d - w_dot).norm(), 1e-7) << t;
-    EXPECT_GT(d.w_d.norm(), 0.05);  // the test exercises non-zero rates
-  }
-}
-
-TEST(Se3AttitudeError, IsSineOfTheAngleAboutTheAxis) {
-  const Mat3 R_d = RotationZYX(Vec3(0.2, -0.1, 0.5));
-  const Vec3 axis = Vec3(1.0, -2.0, 0.5).normalized();
-  for (double angle : {1e-3, 0.3, 1.2}) {
-    const Mat3 R = R_d * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
-    EXPECT_LT((AttitudeError(R, R_d) - std::sin(angle) * axis).norm(), 1e-14);
-  }
-  EXPECT_LT(AttitudeError(R_d, R_d).norm(), 1e-16);
-}
-
 TEST(Se3Controller, SignsFollowTheConventions) {
   const double m_g = PaperAirframe().hover_thrust_N();
   {
@@ -238,7 +171,7 @@ TEST(Se3Controller, DesiredRateIsTheRateOfTheCommandedAttitudeInClosedLoop) {
   double max_mismatch = 0.0, max_rate = 0.0;
   for (int n = 0; sim.Step(log); ++n) {
     if (n % inner_every != 0) continue;  // the controller ran on this step
-    const DesiredAttitude& d = c.desired_attitude();
+    const laws::DesiredAttitude& d = c.desired_attitude();
     const Vec3 w_fd = Vee(R_prev.transpose() * (d.R_d - R_prev)) / ctx.inner_dt_s;
     const Vec3 w_mid = 0.5 * (d.w_d + w_prev);
     if (sim.time() > 0.3) {  // after the step of the initial error has been taken up
