@@ -24,9 +24,8 @@ SlidingModeController::SlidingModeController(const SlidingModeParams& params,
       reaching_{params.reaching, params.t_norm, params.alpha},
       limits_{params.max_tilt_rad, params.min_vertical_accel_g, params.min_cos_tilt},
       gains_{params.x, params.y, params.z, params.roll, params.pitch, params.yaw},
-      inner_(
-          params.command_filter_omega_radps, params.command_filter_zeta,
-          laws::CalcAttitudeChannelModel(context.model.inertia_kgm2, context.model.arm_length_m)) {
+      inner_(params.command_filter_omega_radps, params.command_filter_zeta,
+             laws::CalcAttitudeChannelModel(context.model)) {
   const Vec3& b_att = inner_.model().b;
   b_ = {1.0, 1.0, 1.0, b_att.x(), b_att.y(), b_att.z()};
   if (params_.surface_from_lqr) {

@@ -21,9 +21,8 @@ SuperTwistingController::SuperTwistingController(const SuperTwistingParams& para
     : params_(params),
       context_(context),
       limits_{params.max_tilt_rad, params.min_vertical_accel_g, params.min_cos_tilt},
-      inner_(
-          params.command_filter_omega_radps, params.command_filter_zeta,
-          laws::CalcAttitudeChannelModel(context.model.inertia_kgm2, context.model.arm_length_m)) {
+      inner_(params.command_filter_omega_radps, params.command_filter_zeta,
+             laws::CalcAttitudeChannelModel(context.model)) {
   for (int i = 0; i < 3; ++i) {
     channels_[i] = SuperTwistingChannel(params_.position_lambda[i], params_.position_lipschitz[i]);
     channels_[i + 3] =

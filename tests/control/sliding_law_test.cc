@@ -306,11 +306,16 @@ TEST(AttitudeChannelModel, CouplingIsTheDesignModelsGyroscopicTerm) {
 }
 
 TEST(AttitudeChannelModel, InputGainsAndTorquesAreTheAirframes) {
-  const Vec3 J(0.02, 0.03, 0.05);
-  const double l = 0.2;
-  const AttitudeChannelModel m = CalcAttitudeChannelModel(J, l);
+  QuadrotorParams params;
+  params.inertia_kgm2 = Vec3(0.02, 0.03, 0.05);
+  params.arm_length_m = 0.2;
+  const Vec3& J = params.inertia_kgm2;
+  const double l = params.arm_length_m;
+  const AttitudeChannelModel m = CalcAttitudeChannelModel(params);
   EXPECT_EQ(m.b, Vec3(l / J.x(), l / J.y(), 1.0 / J.z()));
+  EXPECT_EQ(m.b, AttitudeInputGains(params));
   EXPECT_EQ(m.coupling, CalcEulerCouplingCoefficients(J));
+  EXPECT_EQ(m.arm_length_m, l);
   const Vec3 u(1.5, -2.0, 0.3);  // U2, U3, U4
   const Vec3 tau = m.BodyTorque(u);
   EXPECT_EQ(tau, Vec3(l * 1.5, l * -2.0, 0.3));
@@ -321,7 +326,7 @@ TEST(AttitudeChannelModel, InputGainsAndTorquesAreTheAirframes) {
 // AttitudeInnerLoop is the two command filters followed by CalcAttitudeChannelErrors, bit for bit,
 // and Reset() returns it to its constructed state.
 TEST(AttitudeInnerLoop, IsTheFiltersThenTheChannelErrors) {
-  const AttitudeChannelModel model = CalcAttitudeChannelModel(Vec3(0.0652, 0.0652, 0.12), 0.25);
+  const AttitudeChannelModel model = CalcAttitudeChannelModel(PaperAirframe());
   AttitudeInnerLoop loop(20.0, 1.0, model);
   CommandFilter roll(20.0, 1.0), pitch(20.0, 1.0);
   Reference ref;

@@ -6,11 +6,16 @@
 
 namespace rotorlab::laws {
 
-AttitudeChannelModel CalcAttitudeChannelModel(const Vec3& J, double arm_length_m) {
+Vec3 AttitudeInputGains(const QuadrotorParams& model) {
+  const Vec3& J = model.inertia_kgm2;
+  return {model.arm_length_m / J.x(), model.arm_length_m / J.y(), 1.0 / J.z()};
+}
+
+AttitudeChannelModel CalcAttitudeChannelModel(const QuadrotorParams& model) {
   AttitudeChannelModel m;
-  m.b = Vec3(arm_length_m / J.x(), arm_length_m / J.y(), 1.0 / J.z());
-  m.coupling = CalcEulerCouplingCoefficients(J);
-  m.arm_length_m = arm_length_m;
+  m.b = AttitudeInputGains(model);
+  m.coupling = CalcEulerCouplingCoefficients(model.inertia_kgm2);
+  m.arm_length_m = model.arm_length_m;
   return m;
 }
 

@@ -15,6 +15,7 @@
 
 #include "rotorlab/control/laws/command_filter.h"
 #include "rotorlab/core/types.h"
+#include "rotorlab/dynamics/quadrotor_params.h"
 
 namespace rotorlab::laws {
 
@@ -29,6 +30,9 @@ inline Vec3 CalcEulerCoupling(const Vec3& coupling, const Vec3& eta_dot) {
               coupling.z() * eta_dot.x() * eta_dot.y());
 }
 
+// (l/J_φ, l/J_θ, 1/J_ψ): the input gains b_c of the attitude channels (spec §2.1).
+Vec3 AttitudeInputGains(const QuadrotorParams& model);
+
 // The known part of the three attitude channels for an airframe model.
 struct AttitudeChannelModel {
   Vec3 b = Vec3::Ones();         // input gains (l/J_φ, l/J_θ, 1/J_ψ)
@@ -40,8 +44,8 @@ struct AttitudeChannelModel {
     return Vec3(arm_length_m * u.x(), arm_length_m * u.y(), u.z());
   }
 };
-// From the principal inertias J [kg m²] and the arm length l [m].
-AttitudeChannelModel CalcAttitudeChannelModel(const Vec3& J, double arm_length_m);
+// b = AttitudeInputGains(model), a from model.inertia_kgm2, l = model.arm_length_m.
+AttitudeChannelModel CalcAttitudeChannelModel(const QuadrotorParams& model);
 
 struct AttitudeChannelErrors {
   Vec3 e = Vec3::Zero();       // (phi, theta, psi) reference - measured [rad]

@@ -23,11 +23,6 @@ double LqrWeightFromSlidingSlope(double b, double lambda) {
   return 4.0 * l2 * l2 / (b * b);
 }
 
-Vec3 AttitudeInputGains(const QuadrotorParams& model) {
-  const Vec3& J = model.inertia_kgm2;
-  return {model.arm_length_m / J.x(), model.arm_length_m / J.y(), 1.0 / J.z()};
-}
-
 AttitudeStateMatrix AttitudeDesignA() {
   AttitudeStateMatrix A = AttitudeStateMatrix::Zero();
   for (int c = 0; c < 3; ++c) A(2 * c, 2 * c + 1) = 1.0;

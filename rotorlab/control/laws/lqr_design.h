@@ -22,6 +22,7 @@
 
 #include <Eigen/Core>
 
+#include "rotorlab/control/laws/attitude_errors.h"
 #include "rotorlab/control/laws/riccati.h"
 #include "rotorlab/core/types.h"
 #include "rotorlab/dynamics/quadrotor_params.h"
@@ -50,8 +51,7 @@ double SlidingSlopeFromLqrWeight(double b, double q);
 // q = 4 lambda^4 / b^2: the inverse of SlidingSlopeFromLqrWeight.
 double LqrWeightFromSlidingSlope(double b, double lambda);
 
-// (l/J_phi, l/J_theta, 1/J_psi): the input gains b_c of the attitude channels (spec §2.1).
-Vec3 AttitudeInputGains(const QuadrotorParams& model);
+// AttitudeInputGains(model): attitude_errors.h.
 AttitudeStateMatrix AttitudeDesignA();
 AttitudeInputMatrix AttitudeDesignB(const QuadrotorParams& model);
 // diag(q(0), q_rate(0), q(1), q_rate(1), q(2), q_rate(2)).
