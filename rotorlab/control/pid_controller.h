@@ -23,8 +23,8 @@
 //   yaw-rate feed-forward R^T e3 ψ̇_ref; each component clamped to ±max_rate_radps;
 //   ω̇̂  = low-pass( (ω − ω_prev)/dt_i ),  cut-off rate_d_cutoff_hz
 //   α   = K_pω e_ω + I_ω − K_dω ω̇̂ − d̂_rot,  e_ω = ω_sp − ω                          [rad/s²]
-//   τ   = J α + ω × Jω (laws::TorqueForAngularAcceleration), each axis clamped to what the model's
-//   rotors can give:
+//   τ   = J α + ω × Jω (laws::TorqueForAngularAcceleration), each axis clamped to what the
+//         model's rotors can give:
 //         l (F_max − F_min) for roll and pitch, 2 (K_d/K_t)(F_max − F_min) for yaw;
 //   anti-windup of I_ω: an axis does not integrate while its torque is clamped and e_ω pushes
 //   further (conditional integration), and |I_ω,i| ≤ limit_i.

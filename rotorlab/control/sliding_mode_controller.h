@@ -16,6 +16,8 @@
 //   b = (l/J_φ, l/J_θ, 1/J_ψ); d̂ = dhat.rotational;
 //   U2, U3, U4 from the channel law, U1 = m w / max(cos φ̂ cos θ̂, c_min);
 //   output Command{U1, (l U2, l U3, U4)}.
+// The filters, the channel model and the errors: laws::AttitudeInnerLoop (attitude_errors.h),
+// shared with SuperTwistingController.
 // The model (m, g, l, J) is the controller's ControllerContext::model, which may differ from the
 // truth. With surface_from_lqr, λ of every channel is the §8 LQR slope λ = (b² q/4)^{1/4}.
 // Assumes |θ̂| < 90° (W(η̂)); the mapping keeps |φ_d|, |θ_d| ≤ 30°.

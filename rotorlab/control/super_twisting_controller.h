@@ -22,6 +22,7 @@
 //   f = (a1 θ̇ψ̇, a2 φ̇ψ̇, a3 φ̇θ̇), a1 = (J_θ − J_ψ)/J_φ, a2 = (J_ψ − J_φ)/J_θ, a3 = (J_φ − J_θ)/J_ψ;
 //   b = (l/J_φ, l/J_θ, 1/J_ψ); d̂ = dhat.rotational → U2, U3, U4;
 //   U1 = m w / max(cos φ̂ cos θ̂, c_min). Output Command{U1, (l U2, l U3, U4)}.
+//   (The filters, the channel model and the errors: laws::AttitudeInnerLoop, as for the SMC.)
 // At hover with a hover reference every s is 0, so v stays 0, u = 0, U1 = m g and τ = 0 exactly.
 // Assumes |θ̂| < 90° (W(η̂)); the mapping keeps |φ_d|, |θ_d| ≤ max_tilt_rad. Compute() allocates
 // nothing.
