@@ -65,12 +65,4 @@ void AttitudeInnerLoop::Reset() {
   roll_cmd_ = pitch_cmd_ = FilteredCommand{};
 }
 
-AttitudeChannelErrors AttitudeInnerLoop::Step(double phi_d, double theta_d, const Vec3& euler,
-                                              const AttitudeTrig& trig, const Vec3& w_B,
-                                              const Reference& ref, double h) {
-  roll_cmd_ = roll_filter_.Step(phi_d, h);
-  pitch_cmd_ = pitch_filter_.Step(theta_d, h);
-  return CalcAttitudeChannelErrors(euler, trig, w_B, roll_cmd_, pitch_cmd_, ref, model_.coupling);
-}
-
 }  // namespace rotorlab::laws

@@ -6,25 +6,6 @@
 
 namespace rotorlab::laws {
 
-LimitedThrust LimitThrustVector(const Vec3& f, double max_tilt_rad, double f_min, double f_max) {
-  LimitedThrust out;
-  out.f = f;
-  if (out.f.z() < f_min) {
-    out.f.z() = f_min;
-    out.vertical_at_min = true;
-  } else if (out.f.z() > f_max) {
-    out.f.z() = f_max;
-    out.vertical_at_max = true;
-  }
-  const double horizontal = out.f.head<2>().norm();
-  const double by_tilt = out.f.z() * std::tan(max_tilt_rad);
-  const double by_magnitude =
-      std::isinf(f_max) ? f_max : std::sqrt(std::max(0.0, f_max * f_max - out.f.z() * out.f.z()));
-  const double max_horizontal = std::min(by_tilt, by_magnitude);
-  if (horizontal > max_horizontal) out.f.head<2>() *= max_horizontal / horizontal;
-  return out;
-}
-
 Vec3 AttitudeFromThrustDirection(const Vec3& f_W, double yaw) {
   // For ZYX angles the first column of R is (c_psi c_theta, s_psi c_theta, -s_theta), so x_b must
   // be orthogonal to y_c = (-s_psi, c_psi, 0) for the Euler yaw to equal `yaw` exactly.
