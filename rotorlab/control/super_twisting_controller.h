@@ -22,6 +22,7 @@
 //   f = (a1 θ̇ψ̇, a2 φ̇ψ̇, a3 φ̇θ̇), a1 = (J_θ − J_ψ)/J_φ, a2 = (J_ψ − J_φ)/J_θ, a3 = (J_φ − J_θ)/J_ψ;
 //   b = (l/J_φ, l/J_θ, 1/J_ψ); d̂ = dhat.rotational → U2, U3, U4;
 //   U1 = m w / max(cos φ̂ cos θ̂, c_min). Output Command{U1, (l U2, l U3, U4)}.
+//   (The filters, the channel model and the errors: laws::AttitudeInnerLoop, as for the SMC.)
 // At hover with a hover reference every s is 0, so v stays 0, u = 0, U1 = m g and τ = 0 exactly.
 // Assumes |θ̂| < 90° (W(η̂)); the mapping keeps |φ_d|, |θ_d| ≤ max_tilt_rad. Compute() allocates
 // nothing.
@@ -32,6 +33,7 @@
 #include <string_view>
 
 #include "rotorlab/control/controller.h"
+#include "rotorlab/control/laws/attitude_errors.h"
 #include "rotorlab/control/laws/command_filter.h"
 #include "rotorlab/control/laws/tanh_mapping.h"
 #include "rotorlab/control/super_twisting_params.h"
@@ -75,8 +77,8 @@ class SuperTwistingController final : public Controller {
   const SuperTwistingParams& params() const { return params_; }
   const SuperTwistingChannel& channel(Channel c) const { return channels_[c]; }
   const laws::AttitudeSetpoint& attitude_setpoint() const { return setpoint_; }
-  const laws::FilteredCommand& roll_command() const { return roll_cmd_; }
-  const laws::FilteredCommand& pitch_command() const { return pitch_cmd_; }
+  const laws::FilteredCommand& roll_command() const { return inner_.roll_command(); }
+  const laws::FilteredCommand& pitch_command() const { return inner_.pitch_command(); }
 
  private:
   Command DoCompute(const ControlInput& input) override;
@@ -89,14 +91,11 @@ class SuperTwistingController final : public Controller {
   SuperTwistingParams params_;
   ControllerContext context_;
   laws::TiltMappingLimits limits_;
-  Vec3 b_att_;     // (l/J_φ, l/J_θ, 1/J_ψ)
-  Vec3 coupling_;  // (a1, a2, a3)
 
   // State (restored by Reset()).
+  laws::AttitudeInnerLoop inner_;  // command filters, attitude channel model and errors
   std::array<SuperTwistingChannel, 6> channels_;
-  laws::CommandFilter roll_filter_, pitch_filter_;
   laws::AttitudeSetpoint setpoint_;
-  laws::FilteredCommand roll_cmd_, pitch_cmd_;
   bool has_setpoint_ = false;
 };
 

@@ -6,6 +6,19 @@
 
 namespace rotorlab::laws {
 
+Vec3 AttitudeInputGains(const QuadrotorParams& model) {
+  const Vec3& J = model.inertia_kgm2;
+  return {model.arm_length_m / J.x(), model.arm_length_m / J.y(), 1.0 / J.z()};
+}
+
+AttitudeChannelModel CalcAttitudeChannelModel(const QuadrotorParams& model) {
+  AttitudeChannelModel m;
+  m.b = AttitudeInputGains(model);
+  m.coupling = CalcEulerCouplingCoefficients(model.inertia_kgm2);
+  m.arm_length_m = model.arm_length_m;
+  return m;
+}
+
 AttitudeTrig CalcAttitudeTrig(const Vec3& euler) {
   AttitudeTrig t;
   t.cf = std::cos(euler.x());
@@ -36,8 +49,7 @@ AttitudeChannelErrors CalcAttitudeChannelErrors(const Vec3& euler, const Attitud
   // clang-format on
   const Vec3 eta_dot = W * w_B;
   AttitudeChannelErrors out;
-  out.f = Vec3(coupling.x() * eta_dot.y() * eta_dot.z(), coupling.y() * eta_dot.x() * eta_dot.z(),
-               coupling.z() * eta_dot.x() * eta_dot.y());
+  out.f = CalcEulerCoupling(coupling, eta_dot);
   const Vec3 r(roll.x, pitch.x, ref.yaw);
   const Vec3 r_dot(roll.x_dot, pitch.x_dot, ref.yaw_rate);
   out.r_ddot = Vec3(roll.x_ddot, pitch.x_ddot, ref.yaw_acc);
@@ -45,6 +57,12 @@ AttitudeChannelErrors CalcAttitudeChannelErrors(const Vec3& euler, const Attitud
   out.e.z() = WrapAngle(out.e.z());
   out.e_dot = r_dot - eta_dot;
   return out;
+}
+
+void AttitudeInnerLoop::Reset() {
+  roll_filter_.Reset();
+  pitch_filter_.Reset();
+  roll_cmd_ = pitch_cmd_ = FilteredCommand{};
 }
 
 }  // namespace rotorlab::laws
