@@ -8,37 +8,55 @@
 #include <set>
 #include <vector>
 
-#include "rotorlab/config/scenario_reader.h"
+#include "rotorlab/config/params_text.h"
+#include "rotorlab/core/params.h"
 #include "rotorlab/estimation/estimation_params.h"
 
 namespace rotorlab {
 namespace {
 
-void Flatten(const YAML::Node& node, const std::string& key,
+// Walks a declared struct (core/params.h) as the resolved-scenario writer does
+// (scenario_writer.cc), one dotted key per scalar, vector, matrix or enum field: sections and
+// presets nest ("airframe.mass_kg", "airframe.preset"), a kind gives its selector and its fields
+// ("controller.name", "controller.x.k"), a list of kinds is indexed ("disturbances[0].type",
+// "disturbances[0].mean_mps2"). Values are the writer's text, strings unquoted.
+void Flatten(const ParamSchema& schema, const void* object, const std::string& prefix,
              std::map<std::string, std::string>& out) {
-  if (node.IsMap()) {
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      const std::string name = it->first.Scalar();
-      Flatten(it->second, key.empty() ? name : key + "." + name, out);
-    }
-  } else if (node.IsSequence()) {
-    bool scalars = true;
-    for (const YAML::Node& item : node) scalars = scalars && item.IsScalar();
-    if (scalars) {
-      std::string text = "[";
-      for (std::size_t i = 0; i < node.size(); ++i) {
-        text += fmt::format("{}{}", i > 0 ? ", " : "", node[i].Scalar());
+  void* obj = const_cast<void*>(object);  // the access functions take void*; nothing is written
+  for (const ParamField& f : schema.fields()) {
+    const std::string key = prefix.empty() ? f.key : prefix + "." + f.key;
+    switch (f.type) {
+      case ParamType::kSection:
+        Flatten(*f.section, f.address(obj), key, out);
+        break;
+      case ParamType::kPreset:
+        out[key + "." + f.selector] = f.preset_name(object);
+        Flatten(*f.section, f.address(obj), key, out);
+        break;
+      case ParamType::kKind: {
+        const auto& value = *static_cast<const ParamsValue*>(f.address(obj));
+        out[key + "." + f.selector] = value.info().written_name;
+        Flatten(*value.info().schema, value.data(), key, out);
+        break;
       }
-      out[key] = text + "]";
-    } else {
-      for (std::size_t i = 0; i < node.size(); ++i) {
-        Flatten(node[i], fmt::format("{}[{}]", key, i), out);
+      case ParamType::kKindList: {
+        const std::size_t n = f.list_size(object);
+        if (n == 0) out[key] = "[]";
+        for (std::size_t i = 0; i < n; ++i) {
+          const ParamsValue& value = *f.list_at(obj, i);
+          const std::string item = fmt::format("{}[{}]", key, i);
+          out[item + "." + f.selector] = value.info().written_name;
+          Flatten(*value.info().schema, value.data(), item, out);
+        }
+        break;
       }
+      case ParamType::kString:
+        out[key] = f.Ref<std::string>(object);
+        break;
+      default:
+        out[key] = config_internal::FormatScalarField(f, object);
+        break;
     }
-  } else if (node.IsNull()) {
-    out[key] = "null";
-  } else {
-    out[key] = node.Scalar();
   }
 }
 
@@ -46,7 +64,7 @@ void Flatten(const YAML::Node& node, const std::string& key,
 
 std::map<std::string, std::string> FlattenScenario(const ScenarioParams& scenario) {
   std::map<std::string, std::string> out;
-  Flatten(YAML::Load(DumpScenarioYaml(scenario)), "", out);
+  Flatten(SchemaOf<ScenarioParams>(), &scenario, "", out);
   out.erase("seed");
   const ResolvedEstimation e = ResolveEstimation(scenario);
   out["effective.observer"] = std::string(ObserverKindName(e.observer.kind));

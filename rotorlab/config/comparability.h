@@ -1,7 +1,8 @@
 #pragma once
 // What differs between the controllers of a study, besides the controller (issue 16;
-// docs/experiment-output.md "comparability"): every key of the resolved scenario (DumpScenarioYaml,
-// flattened to dotted keys) whose value is not the same for all of the study's controllers, plus
+// docs/experiment-output.md "comparability"): every key of the resolved scenario (its declarations
+// walked as the scenario.yaml writer walks them, one dotted key per value) whose value is not the
+// same for all of the study's controllers, plus
 // the `effective.*` keys of what the run really uses once the presets and paper mode are applied
 // (ResolveEstimation: the observer a `preset` gives, the state source, the plant's motor lag, the
 // controller-side motor model), which the scenario's own keys do not show.
@@ -15,9 +16,10 @@
 
 namespace rotorlab {
 
-// The scenario as dotted key -> value text: "airframe.mass_kg" -> "2.75",
-// "disturbances[0].mean_mps2" -> "[0.5, -0.4, -0.6]", "controller.x.k" -> "0.5", with the
-// effective.* keys added and `seed` left out (runs of one group differ in it only).
+// The scenario as dotted key -> value text, as scenario.yaml writes it (strings unquoted):
+// "airframe.mass_kg" -> "2.75", "disturbances[0].mean_mps2" -> "[0.5, -0.4, -0.6]",
+// "controller.name" -> "dlsdf", "controller.x.k" -> "0.5", with the effective.* keys added and
+// `seed` left out (runs of one group differ in it only). Any declared key, plugin kinds included.
 std::map<std::string, std::string> FlattenScenario(const ScenarioParams& scenario);
 
 // The number at a dotted key ("controller.x.lambda", "disturbances[0].start_s",

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "rotorlab/core/params.h"
 #include "rotorlab/core/types.h"
 #include "rotorlab/core/validation.h"
 
@@ -23,6 +24,8 @@ struct QuadrotorParams {
   double max_rotor_thrust_N = 13.48875;      // F_max per rotor (= m g / 2: thrust-to-weight 2)
   double motor_time_constant_s = 0.02;       // tau_m of the first-order motor lag
 
+  // Every field but `name` (which the preset sets): key, unit, range, meaning.
+  static void Declare(ParamDeclaration<QuadrotorParams>& d);
   // Every non-physical value, with key, value and valid range. Empty means valid.
   ValidationIssues Validate() const;
 

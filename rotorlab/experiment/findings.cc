@@ -7,7 +7,6 @@
 #include <map>
 #include <stdexcept>
 #include <utility>
-#include <variant>
 
 #include "rotorlab/experiment/summary.h"
 #include "rotorlab/metrics/run_metrics.h"
@@ -126,8 +125,7 @@ class StudyFindings {
       const std::optional<std::size_t> g = Group(scenario, c);
       if (!g) continue;
       const std::size_t run = *g * plan_.seeds.size();
-      return run < plan_.runs.size() &&
-             std::holds_alternative<HoverParams>(plan_.runs[run].params.trajectory);
+      return run < plan_.runs.size() && plan_.runs[run].params.trajectory.Holds<HoverParams>();
     }
     return false;
   }

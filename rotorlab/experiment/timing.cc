@@ -76,7 +76,7 @@ ReplayTiming MeasureControllerReplay(const ScenarioParams& scenario,
     SimLog log;
     log.Reserve(LogCapacity(recorded));
     Simulation sim(recorded, recorder);
-    while (sim.Step(log)) {
+    while (sim.Tick(log)) {
     }
   }
   const std::vector<ControlInput>& inputs = recorder.inputs();

@@ -12,9 +12,18 @@
 //                      G = (xi_sn + alpha xi_o)/sqrt(1 + alpha^2); centres 0.2 k/sqrt(2),
 //                      half-width 0.2/sqrt(2), G clipped to +-0.6/sqrt(2); two active rules.
 
+#include <array>
+#include <string_view>
+#include <utility>
+
 namespace rotorlab::fuzzy {
 
 enum class TNorm { kProduct, kMinimum };
+// The names scenario files use.
+inline constexpr std::array<std::pair<std::string_view, TNorm>, 2> kTNormNames{{
+    {"product", TNorm::kProduct},
+    {"min", TNorm::kMinimum},
+}};
 
 inline constexpr double kUniverse = 0.6;
 

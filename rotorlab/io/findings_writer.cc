@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "rotorlab/control/controller_registry.h"
+#include "rotorlab/control/sliding_mode_params.h"
 #include "rotorlab/experiment/summary.h"
 #include "rotorlab/io/markdown_text.h"
 #include "rotorlab/metrics/run_metrics.h"
@@ -784,7 +785,7 @@ json DifferencesFromPaperToJson(const ExperimentPlan& plan) {
   const ObserverParams& o =
       observed != nullptr ? ResolveEstimation(*observed).observer : s.estimation.observer.settings;
   const QuadrotorParams& a = s.airframe;
-  const auto* sliding = std::get_if<SlidingModeParams>(&s.controller);
+  const auto* sliding = s.controller.As<SlidingModeParams>();
 
   std::vector<Difference> list = {
       {"accelerometer sampling",

@@ -1,10 +1,10 @@
 #pragma once
-// Parameter sets of the trajectories (spec §4). One struct per kind; the variant makes a missing
-// case in a factory or in the config reader a compile error.
+// Parameter sets of the trajectories (spec §4). One struct per kind, each declaring its fields
+// (params.h); the kinds that use them are registered in trajectory_registry.cc.
 
 #include <string_view>
-#include <variant>
 
+#include "rotorlab/core/params.h"
 #include "rotorlab/core/types.h"
 #include "rotorlab/core/validation.h"
 
@@ -16,6 +16,7 @@ struct HoverParams {
   double yaw_rad = 0.0;       // yaw before the yaw step
   double yaw_step_rad = 0.0;  // added to yaw at yaw_step_time_s (0 = no step)
   double yaw_step_time_s = 1.0;
+  static void Declare(ParamDeclaration<HoverParams>& d);
   ValidationIssues Validate() const;
 };
 
@@ -28,6 +29,7 @@ struct HelixParams {
   double climb_rate_mps = 0.1;
   double phase_rad = 0.0;
   bool heading_follows_path = false;  // yaw = w t + phase + pi/2
+  static void Declare(ParamDeclaration<HelixParams>& d);
   ValidationIssues Validate() const;
 };
 
@@ -39,6 +41,7 @@ struct CircleParams {
   double height_m = 1.0;
   double phase_rad = 0.0;
   bool heading_follows_path = false;
+  static void Declare(ParamDeclaration<CircleParams>& d);
   ValidationIssues Validate() const;
 };
 
@@ -47,6 +50,7 @@ struct DiamondParams {
   double half_diagonal_m = 2.0;  // R
   double height_m = 1.0;         // h
   double edge_time_s = 5.0;      // T_e
+  static void Declare(ParamDeclaration<DiamondParams>& d);
   ValidationIssues Validate() const;
 };
 
@@ -56,14 +60,8 @@ struct LemniscateParams {
   double amplitude_m = 2.0;  // a
   double angular_rate_radps = 2.0 * kPi / 25.0;
   double height_m = 1.0;
+  static void Declare(ParamDeclaration<LemniscateParams>& d);
   ValidationIssues Validate() const;
 };
-
-using TrajectoryParams =
-    std::variant<HelixParams, CircleParams, DiamondParams, HoverParams, LemniscateParams>;
-
-// The registered name of each kind ("helix", "circle", "diamond", "hover", "lemniscate").
-std::string_view TrajectoryKindName(const TrajectoryParams& params);
-ValidationIssues ValidateTrajectory(const TrajectoryParams& params);
 
 }  // namespace rotorlab

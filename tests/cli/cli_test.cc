@@ -43,7 +43,12 @@ TEST_F(Cli, ListEverySection) {
   // Users do not have the specification: what the CLI prints cites docs/model.md (issue 16).
   const Result all = Run("list scenarios");
   const Result fll = Run("export-fll --controller fsmc");
-  for (const std::string& text : {r.out, all.out, fll.out}) {
+  const Result scenario = Run("describe scenario");
+  const Result dlsdf = Run("describe controller dlsdf");
+  const Result hover = Run("describe trajectory hover");
+  EXPECT_EQ(scenario.exit_code, 0);
+  EXPECT_NE(scenario.out.find("tracking_start_s"), std::string::npos);
+  for (const std::string& text : {r.out, all.out, fll.out, scenario.out, dlsdf.out, hover.out}) {
     EXPECT_EQ(text.find("spec "), std::string::npos);
     EXPECT_EQ(text.find("(spec"), std::string::npos);
   }

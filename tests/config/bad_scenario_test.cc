@@ -56,7 +56,7 @@ const std::vector<BadCase>& Cases() {
       {"negative_seed", 2, "seed", "must be a non-negative integer, got -3"},
       {"non_integer_seed", 2, "seed", "expected an integer, got '1.5'"},
       {"rates_not_dividing", 4, "rates.inner_hz", "300 must divide physics_hz = 1000 exactly"},
-      {"rotor_index", 4, "disturbances[0].rotor", "5 must be one of 1, 2, 3, 4"},
+      {"rotor_index", 4, "disturbances[0].rotor", "5 must be in [1, 4]"},
       {"duplicate_key", 3, "horizon_s", "duplicate key (first given on line 2)"},
       {"bool_not_true_false", 3, "plant.motor_lag", "expected true or false, got 'yes'"},
       {"unknown_enum_value", 2, "plant.model", "unknown value 'exact'; valid values: full, design"},

@@ -66,8 +66,12 @@ TEST(ModelDoc, NoSpecReferenceLeftAndEveryModelSectionExists) {
       }
     }
   }
-  for (const auto& e : fs::directory_iterator("rotorlab")) {
-    if (fs::exists(e.path() / "README.md")) files.push_back(e.path() / "README.md");
+  files.push_back("DEVELOPERS.md");
+  for (const auto& e : fs::recursive_directory_iterator("rotorlab")) {
+    if (e.path().filename() == "README.md") files.push_back(e.path());
+  }
+  for (const auto& e : fs::directory_iterator("apps/rotorlab")) {
+    if (e.path().filename() == "README.md") files.push_back(e.path());
   }
   const std::regex spec(R"(\b[Ss]pec\b)");
   const std::regex cite(R"(model(?:\.md)?\]?(?:\([^)]*\))? §(\d+(?:\.\d+)?))");

@@ -9,16 +9,6 @@
 namespace rotorlab {
 namespace {
 
-TEST(AttitudeFromThrustDirection, RecoversTheThrustAxisAndHeading) {
-  for (double yaw : {-2.5, -0.3, 0.0, 1.0, 3.0}) {
-    const Vec3 f(1.5, -2.0, 9.0);
-    const Vec3 eta = AttitudeFromThrustDirection(f, yaw);
-    EXPECT_LT((ThrustDirectionW(eta) - f.normalized()).norm(), 1e-12);
-    EXPECT_NEAR(WrapAngle(eta.z() - yaw), 0.0, 1e-12);
-  }
-  EXPECT_LT(AttitudeFromThrustDirection(Vec3(0, 0, 1), 0.0).norm(), 1e-15);
-}
-
 TEST(CascadedPd, TiltIsCappedForAnyPositionError) {
   ControllerContext ctx;
   PdParams p;

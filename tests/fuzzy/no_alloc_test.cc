@@ -8,6 +8,7 @@
 #include "allocation_counter.h"
 #include "rotorlab/fuzzy/fuzzy_sliding_surface.h"
 
+
 namespace rotorlab::fuzzy {
 namespace {
 

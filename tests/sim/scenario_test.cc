@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "rotorlab/control/pid_params.h"
+#include "rotorlab/control/sliding_mode_params.h"
+#include "rotorlab/disturbance/disturbance_params.h"
 #include "rotorlab/sim/gain_check.h"
 
 namespace rotorlab {
@@ -75,7 +78,7 @@ TEST(SwitchingGain, D1BoundIsMeanPlusThreeSigmaPerAxis) {
   EXPECT_FALSE(g[0].observer);  // smc's preset: no observer
   EXPECT_NE(FormatShortfall(g[0]).find("1.7 m/s^2"), std::string::npos);
   // A gain at the bound is no shortfall; the observer is reported when one runs.
-  auto& c = std::get<SlidingModeParams>(s.controller);
+  auto& c = s.controller.Get<SlidingModeParams>();
   c.x.k = 1.8;
   s.estimation.observer.kind = ObserverChoice::kEso;
   const std::vector<GainShortfall> h = SwitchingGainShortfalls(s);

@@ -10,6 +10,7 @@
 #include "rotorlab/trajectory/trajectory.h"
 #include "trajectory_test_util.h"
 
+
 namespace rotorlab {
 namespace {
 
