@@ -17,9 +17,9 @@ namespace {
 
 using C = LogColumn;
 
-constexpr std::array kSampled = {C::kX,     C::kY,     C::kZ,    C::kVx,    C::kVy,
-                                 C::kVz,    C::kXRef,  C::kYRef, C::kZRef,  C::kVxRef,
-                                 C::kVyRef, C::kVzRef, C::kZHat, C::kVzHat, C::kGpsZ};
+constexpr std::array kSampled = {C::kX,    C::kY,     C::kZ,    C::kVx,    C::kVy,    C::kVz,
+                                 C::kXRef, C::kYRef,  C::kZRef, C::kVxRef, C::kVyRef, C::kVzRef,
+                                 C::kZHat, C::kVzHat, C::kGpsZ, C::kPhi,   C::kTheta, C::kPsi};
 constexpr std::array kMeaned = {C::kDx,     C::kDy,      C::kDz,        C::kDPhi,
                                 C::kDTheta, C::kDPsi,    C::kDhatX,     C::kDhatY,
                                 C::kDhatZ,  C::kDhatPhi, C::kDhatTheta, C::kDhatPsi};

@@ -4,11 +4,11 @@
 // large to keep for every run of an experiment.
 //
 //   trace.csv         one row every `stride` log rows (10 Hz from a 1-kHz log): the slow signals
-//                     (position, velocity, reference, z estimate, GPS z) point-sampled at that row,
-//                     the fast ones as statistics of the bin of log rows around it: the mean of the
-//                     true and estimated disturbance, and min, mean and max of U1..U4 and of the
-//                     four rotor speeds. A sign-switching input sampled every 50 ms would alias
-//                     into noise; its per-bin envelope shows what it does.
+//                     (position, velocity, reference, z estimate, GPS z, attitude) point-sampled at
+//                     that row, the fast ones as statistics of the bin of log rows around it: the
+//                     mean of the true and estimated disturbance, and min, mean and max of U1..U4
+//                     and of the four rotor speeds. A sign-switching input sampled every 50 ms
+//                     would alias into noise; its per-bin envelope shows what it does.
 //   trace_window.csv  U1..U4 and the rotor speeds at the full log rate over a short window (the
 //                     report's zoom on chattering).
 //
@@ -44,7 +44,7 @@ std::size_t TraceStride(const SimLog& log, const TraceOptions& options);
 // bin starts at row 0, the last one runs to the end of the log), so the bins tile the log without
 // overlap and each is centred on its row to within half a log row. A bin statistic is nan when a
 // value in the bin is not finite. Header:
-//   t,x,y,z,vx,vy,vz,x_ref,y_ref,z_ref,vx_ref,vy_ref,vz_ref,z_hat,vz_hat,gps_z,
+//   t,x,y,z,vx,vy,vz,x_ref,y_ref,z_ref,vx_ref,vy_ref,vz_ref,z_hat,vz_hat,gps_z,phi,theta,psi,
 //   d_x_mean,...,d_psi_mean,dhat_x_mean,...,dhat_psi_mean,
 //   U1_min,U1_mean,U1_max,...,U4_max,Omega1_min,Omega1_mean,Omega1_max,...,Omega4_max
 std::string FormatTraceCsv(const SimLog& log, const TraceOptions& options = {});

@@ -48,8 +48,9 @@ FigurePlan PlanFigures(const Results& results);
 // controllers of each study differ (the first study's take the first colours). "#rrggbb".
 std::string ControllerColour(const Results& results, const std::string& controller);
 
-// The complete gnuplot script of a figure: it draws the body twice, into <id>.png (pngcairo) and
-// <id>.svg, reading <id>.dat from the working directory.
+// The complete gnuplot script of a figure: it draws the body three times, into <id>.png
+// (pngcairo), <id>.svg and <id>.pdf (pdfcairo, vector, for LaTeX), reading <id>.dat from the
+// working directory.
 std::string FigureScript(const Figure& figure);
 
 }  // namespace rotorlab::report

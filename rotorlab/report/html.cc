@@ -266,6 +266,11 @@ pre { font-family: "DejaVu Sans Mono", Menlo, Consolas, monospace; font-size: 0.
 .swatch { display: inline-block; width: 0.9em; height: 0.9em; border-radius: 2px;
   vertical-align: -0.1em; margin-right: 0.35em; border: 1px solid #0003; }
 .legend { display: flex; flex-wrap: wrap; gap: 4px 18px; font-size: 0.9rem; margin: 0.5em 0; }
+p.back { margin: 0.8em 0 0; font-size: 0.85rem; }
+p.back a, p.up a { text-decoration: none; }
+p.figlinks { font-size: 0.9rem; line-height: 1.7; }
+p.viewer { font-size: 0.95rem; }
+table.figure-map td:last-child { font-size: 0.85rem; line-height: 1.6; }
 @media print {
   @page { size: A4; margin: 12mm; }
   html { font-size: 10.5pt; }
@@ -355,14 +360,16 @@ std::string FigureHtml(const Figure& f, const std::string& svg, int number) {
       "<figure class=\"fig\" id=\"fig-{0}\">\n{1}\n<figcaption><b>Figure {2}. {3}</b> {4} "
       "Data: <code>figures/{0}.dat</code> from <code>{5}</code>; <a "
       "href=\"figures/{0}.png\">PNG</a>, "
-      "<a href=\"figures/{0}.svg\">SVG</a>, <a href=\"figures/{0}.gp\">gnuplot script</a>."
-      "</figcaption>\n</figure>\n",
+      "<a href=\"figures/{0}.svg\">SVG</a>, <a href=\"figures/{0}.pdf\">PDF</a>, <a "
+      "href=\"figures/{0}.gp\">gnuplot script</a>.</figcaption>\n</figure>\n",
       EscapeHtml(f.id), svg, number, EscapeHtml(f.title), EscapeHtml(f.caption),
       EscapeHtml(f.sources));
 }
 
-bool Paired(const Figure& f) {
-  return f.id.ends_with(".trajectory");
+std::string BackLinks(bool study_page) {
+  return study_page ? "<p class=\"back\"><a href=\"#contents\">↑ contents</a> · <a "
+                      "href=\"report.html#contents\">all studies (report.html)</a></p>\n"
+                    : "<p class=\"back\"><a href=\"#contents\">↑ contents</a></p>\n";
 }
 
 std::string Parameters(const Results& r) {
@@ -394,7 +401,7 @@ std::string Parameters(const Results& r) {
     }
     out += "</details>\n";
   }
-  return out + "</section>\n";
+  return out + BackLinks(false) + "</section>\n";
 }
 
 std::string Manifest(const Results& r) {
@@ -415,28 +422,63 @@ std::string Manifest(const Results& r) {
     out += fmt::format("<tr><td><code>{}</code></td><td>{}</td></tr>\n", EscapeHtml(key),
                        EscapeHtml(text));
   }
-  return out + "</tbody></table></div>\n</section>\n";
+  return out + "</tbody></table></div>\n" + BackLinks(false) + "</section>\n";
+}
+
+// The page of a study's figures, beside report.html.
+std::string StudyPageFile(std::string_view study) {
+  return fmt::format("report-{}.html", Slug(study));
+}
+
+std::string StudyOfSection(std::string_view section) {
+  return std::string(section.substr(0, section.find('/')));
+}
+
+// A figure's short name in link lists: its kind, with the controller for a per-run figure.
+std::string ShortName(const Figure& f) {
+  std::string id = f.id;
+  if (id.starts_with("sweep.")) return id.substr(6);
+  const std::size_t last = id.rfind('.');
+  const std::size_t first = id.find('.');
+  if (last == std::string::npos || first == last) return id;
+  const std::string kind = id.substr(last + 1);
+  const std::string who = id.substr(first + 1, last - first - 1);
+  const std::string section_study = StudyOfSection(f.section);
+  return who == Slug(section_study) ? kind : fmt::format("{} {}", who, kind);
+}
+
+std::string FigureLinks(const FigurePlan& plan, const std::vector<std::size_t>& figures,
+                        bool study_page) {
+  std::string out;
+  for (const std::size_t i : figures) {
+    const Figure& f = plan.figures[i];
+    const std::string page = study_page ? "" : StudyPageFile(StudyOfSection(f.section));
+    out += fmt::format("{}<a href=\"{}#fig-{}\">{}</a>", out.empty() ? "" : " · ", page,
+                       EscapeHtml(f.id), EscapeHtml(ShortName(f)));
+  }
+  return out;
 }
 
 std::string FigureIndex(const FigurePlan& plan) {
   std::string out =
       "<section id=\"figures\">\n<h2>Figures and what is left out</h2>\n"
       "<p>Every figure is drawn from the files in this folder (the traces of each group's first "
-      "seed, <code>metrics.csv</code>, <code>summary.json</code>) by gnuplot, as PNG and SVG in "
-      "<code>figures/</code>, with its data file and script beside it.</p>\n<ol>\n";
+      "seed, <code>metrics.csv</code>, <code>summary.json</code>) by gnuplot, as PNG, SVG and PDF "
+      "(vector, for LaTeX) in <code>figures/</code>, with its data file and script beside it; "
+      "each study's figures are on its own page.</p>\n<ol>\n";
   for (const Figure& f : plan.figures) {
     out += fmt::format(
-        "<li><a href=\"#fig-{0}\">{1}</a> — <code>figures/{0}.png</code>, "
-        "<code>.svg</code></li>\n",
-        EscapeHtml(f.id), EscapeHtml(f.title));
+        "<li><a href=\"{1}#fig-{0}\">{2}</a> — <a href=\"figures/{0}.png\">PNG</a>, <a "
+        "href=\"figures/{0}.svg\">SVG</a>, <a href=\"figures/{0}.pdf\">PDF</a></li>\n",
+        EscapeHtml(f.id), StudyPageFile(StudyOfSection(f.section)), EscapeHtml(f.title));
   }
   out += "</ol>\n";
   if (!plan.notes.empty()) {
-    out += "<h3>Left out</h3>\n<ul id=\"figure-notes\">\n";
+    out += "<h3 id=\"left-out\">Left out</h3>\n<ul id=\"figure-notes\">\n";
     for (const std::string& n : plan.notes) out += fmt::format("<li>{}</li>\n", EscapeHtml(n));
     out += "</ul>\n";
   }
-  return out + "</section>\n";
+  return out + BackLinks(false) + "</section>\n";
 }
 
 }  // namespace
@@ -471,7 +513,33 @@ std::string MarkdownToHtml(std::string_view markdown) {
   return out;
 }
 
-std::string InlineSvg(std::string_view svg, std::string_view prefix, std::string_view title) {
+std::string UniqueSvgIds(std::string_view svg) {
+  std::map<std::string, int> seen;
+  std::string out;
+  out.reserve(svg.size() + 64);
+  for (std::size_t i = 0; i < svg.size();) {
+    bool done = false;
+    for (const std::string_view lead : {std::string_view(" id='"), std::string_view(" id=\"")}) {
+      if (svg.compare(i, lead.size(), lead) != 0) continue;
+      const std::size_t a = i + lead.size();
+      const std::size_t b = svg.find(lead.back(), a);
+      if (b == std::string_view::npos) break;
+      const std::string id(svg.substr(a, b - a));
+      const int n = ++seen[id];
+      out += lead;
+      out += n == 1 ? id : fmt::format("{}-{}", id, n);
+      i = b;
+      done = true;
+      break;
+    }
+    if (!done) out += svg[i++];
+  }
+  return out;
+}
+
+std::string InlineSvg(std::string_view svg_in, std::string_view prefix, std::string_view title) {
+  const std::string unique = UniqueSvgIds(svg_in);
+  const std::string_view svg = unique;
   const std::size_t start = svg.find("<svg");
   std::string text(start == std::string_view::npos ? svg : svg.substr(start));
   // Collect the ids, then rewrite each definition and each reference (#id in href and url()).
@@ -516,37 +584,50 @@ std::string InlineSvg(std::string_view svg, std::string_view prefix, std::string
   return out;
 }
 
-std::string FormatReportHtml(const Results& results, const FigurePlan& plan,
-                             const std::vector<std::string>& svgs) {
+std::vector<ReportPage> FormatReportPages(const Results& results, const FigurePlan& plan,
+                                          const std::vector<std::string>& svgs,
+                                          const PageOptions& options) {
   const Results& r = results;
   std::map<std::string, std::vector<std::size_t>> by_section;
   for (std::size_t i = 0; i < plan.figures.size(); ++i)
     by_section[plan.figures[i].section].push_back(i);
   std::set<std::size_t> placed;
-  int number = 0;
-  const auto figures_of = [&](const std::string& section) {
-    std::string out;
-    const auto it = by_section.find(section);
-    if (it == by_section.end()) return out;
-    bool in_grid = false;
-    for (const std::size_t i : it->second) {
-      const Figure& f = plan.figures[i];
-      if (Paired(f) != in_grid) {
-        out += in_grid ? "</div>\n" : "<div class=\"grid2\">\n";
-        in_grid = !in_grid;
-      }
-      out += FigureHtml(f, svgs[i], ++number);
-      placed.insert(i);
-    }
-    if (in_grid) out += "</div>\n";
-    return out;
-  };
 
   std::vector<std::string> study_names, study_titles;
   for (const json& s : r.summary["studies"]) {
     study_names.push_back(s.value("name", ""));
     study_titles.push_back(s.value("title", ""));
   }
+  // Each study's page: its part of summary.md, with its figures inline.
+  std::vector<std::string> study_body(study_names.size());
+  std::vector<std::vector<std::pair<std::string, std::string>>> study_contents(
+      study_names.size());  // id, title
+  std::vector<int> study_number(study_names.size(), 0);
+  const auto viewer_link = [&](const std::string& scenario) {
+    if (options.viewer.empty()) return std::string();
+    return fmt::format(
+        "<p class=\"viewer\"><a href=\"{}#scenario={}\">Play the flights of <code>{}</code> back "
+        "in 3-D</a> (every controller's first-seed run overlaid).</p>\n",
+        EscapeHtml(options.viewer), EscapeHtml(scenario), EscapeHtml(scenario));
+  };
+  const auto inline_figures = [&](std::size_t study, const std::string& section) {
+    std::string out;
+    const auto it = by_section.find(section);
+    if (it == by_section.end()) return out;
+    for (const std::size_t i : it->second) {
+      out += FigureHtml(plan.figures[i], svgs[i], ++study_number[study]);
+      study_contents[study].emplace_back("fig-" + plan.figures[i].id, plan.figures[i].title);
+      placed.insert(i);
+    }
+    return out;
+  };
+  const auto linked_figures = [&](const std::string& section) {
+    const auto it = by_section.find(section);
+    if (it == by_section.end()) return std::string();
+    return fmt::format(
+        "<p class=\"figlinks\">Figures (on <a href=\"{}\">the study's page</a>): {}</p>\n",
+        StudyPageFile(StudyOfSection(section)), FigureLinks(plan, it->second, false));
+  };
 
   enum class Mode { kPreamble, kStudy, kAppendix, kOther };
   Mode mode = Mode::kPreamble;
@@ -554,16 +635,24 @@ std::string FormatReportHtml(const Results& results, const FigurePlan& plan,
   bool study_open = false;
   std::string scenario;
   bool scenario_open = false;
+  bool intro_open = false;
   bool details_open = false;
   std::string body;
   std::vector<std::pair<std::string, std::string>> contents;  // id, title
-  std::string last_paragraph;
   std::string stats_id;
-
+  const auto emit = [&](const std::string& html) {
+    body += html;
+    if (mode == Mode::kStudy && study_open) study_body[study] += html;
+  };
+  const auto close_intro = [&] {
+    if (intro_open) emit("</div>\n");
+    intro_open = false;
+  };
   const auto close_scenario = [&] {
     if (!scenario_open) return;
-    body += figures_of(study_names[study] + "/" + scenario);
-    body += "</section>\n";
+    const std::string section = study_names[study] + "/" + scenario;
+    body += linked_figures(section) + BackLinks(false) + "</section>\n";
+    study_body[study] += inline_figures(study, section) + BackLinks(true) + "</section>\n";
     scenario_open = false;
   };
   const auto close_details = [&] {
@@ -571,9 +660,12 @@ std::string FormatReportHtml(const Results& results, const FigurePlan& plan,
     details_open = false;
   };
   const auto close_section = [&] {
+    close_intro();
     close_scenario();
     close_details();
-    if (study_open || mode == Mode::kAppendix || mode == Mode::kOther) body += "</section>\n";
+    if (study_open || mode == Mode::kAppendix || mode == Mode::kOther) {
+      body += BackLinks(false) + "</section>\n";
+    }
     study_open = false;
   };
 
@@ -591,9 +683,16 @@ std::string FormatReportHtml(const Results& results, const FigurePlan& plan,
         mode = Mode::kStudy;
         study = studies_seen++;
         const std::string id = "study-" + Slug(study_names[study]);
-        body += fmt::format("<section class=\"study\" id=\"{}\">\n", id) + RenderBlock(b);
+        body += fmt::format("<section class=\"study\" id=\"{}\">\n", id) + RenderBlock(b) +
+                fmt::format("<p class=\"figlinks\">Its figures: <a href=\"{}\">{}</a></p>\n",
+                            StudyPageFile(study_names[study]), StudyPageFile(study_names[study]));
         contents.emplace_back(id, plain);
         study_open = true;
+        // The study's introduction: summary.md's text between the study heading and its first
+        // scenario (where findings about the study belong), on both pages.
+        emit(
+            fmt::format("<div class=\"study-intro\" id=\"intro-{}\">\n", Slug(study_names[study])));
+        intro_open = true;
       } else {
         mode = Mode::kOther;
         std::string id = Slug(plain);
@@ -604,12 +703,14 @@ std::string FormatReportHtml(const Results& results, const FigurePlan& plan,
       continue;
     }
     if (b.kind == Block::Kind::kH3 && mode == Mode::kStudy) {
+      close_intro();
       close_scenario();
       const std::vector<std::string> codes = CodeSpans(b.text);
       scenario = codes.empty() ? PlainText(b.text) : codes.front();
-      body += fmt::format("<section class=\"scenario\" id=\"study-{}-{}\">\n",
-                          Slug(study_names[study]), Slug(scenario)) +
-              RenderBlock(b);
+      const std::string id = fmt::format("study-{}-{}", Slug(study_names[study]), Slug(scenario));
+      emit(fmt::format("<section class=\"scenario\" id=\"{}\">\n", id) + RenderBlock(b) +
+           viewer_link(scenario));
+      study_contents[study].emplace_back(id, PlainText(b.text));
       scenario_open = true;
       continue;
     }
@@ -632,7 +733,7 @@ std::string FormatReportHtml(const Results& results, const FigurePlan& plan,
       } else if (mode == Mode::kAppendix && details_open) {
         id = stats_id;
       }
-      body += RenderTable(b, id, id.starts_with("table2") ? "requirements" : "");
+      emit(RenderTable(b, id, id.starts_with("table2") ? "requirements" : ""));
       continue;
     }
     if (mode == Mode::kPreamble) {
@@ -641,39 +742,111 @@ std::string FormatReportHtml(const Results& results, const FigurePlan& plan,
         continue;
       if (b.kind != Block::Kind::kParagraph && b.kind != Block::Kind::kList) continue;
     }
-    body += RenderBlock(b);
+    emit(RenderBlock(b));
   }
   close_section();
 
-  // Figures whose section summary.md did not have (they are never dropped).
-  std::string rest;
+  // Figures whose section summary.md did not have (a sweep's, say) go on their study's page.
+  std::vector<std::string> extra(study_names.size());
+  std::string rest_links;
   for (std::size_t i = 0; i < plan.figures.size(); ++i) {
-    if (!placed.contains(i)) rest += FigureHtml(plan.figures[i], svgs[i], ++number);
+    if (placed.contains(i)) continue;
+    const std::string name = StudyOfSection(plan.figures[i].section);
+    const auto it = std::find(study_names.begin(), study_names.end(), name);
+    const std::size_t k =
+        it == study_names.end() ? 0 : static_cast<std::size_t>(it - study_names.begin());
+    if (study_names.empty()) break;
+    extra[k] += FigureHtml(plan.figures[i], svgs[i], ++study_number[k]);
+    study_contents[k].emplace_back("fig-" + plan.figures[i].id, plan.figures[i].title);
+    rest_links += fmt::format("{}<a href=\"{}#fig-{}\">{}</a>", rest_links.empty() ? "" : " · ",
+                              StudyPageFile(study_names[k]), EscapeHtml(plan.figures[i].id),
+                              EscapeHtml(ShortName(plan.figures[i])));
   }
-  if (!rest.empty()) {
-    body += "<section id=\"more-figures\">\n<h2>More figures</h2>\n" + rest + "</section>\n";
+  if (!rest_links.empty()) {
+    body += "<section id=\"more-figures\">\n<h2>More figures</h2>\n<p class=\"figlinks\">" +
+            rest_links + "</p>\n" + BackLinks(false) + "</section>\n";
     contents.emplace_back("more-figures", "More figures");
   }
   contents.emplace_back("parameters", "Scenario and controller parameters");
   contents.emplace_back("manifest", "Manifest");
   contents.emplace_back("figures", "Figures and what is left out");
 
-  std::string page = fmt::format(
-      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-      "<title>rotorlab report: {}</title>\n<style>{}</style>\n</head>\n<body>\n",
-      EscapeHtml(r.summary.value("name", "experiment")), kCss);
+  const auto head = [&](const std::string& title) {
+    return fmt::format(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+        "<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n",
+        EscapeHtml(title), kCss);
+  };
+
+  // report.html: the tables of every study, links to every figure, the appendix.
+  std::string page =
+      head(fmt::format("rotorlab report: {}", r.summary.value("name", "experiment")));
   page += Header(r);
   page += "<nav id=\"contents\">\n<h2>Contents</h2>\n<ol>\n";
   for (const auto& [id, title] : contents) {
     page += fmt::format("<li><a href=\"#{}\">{}</a></li>\n", id, EscapeHtml(title));
   }
-  page += "</ol>\n<p>Controller colours, the same in every figure:</p>\n" + ControllerLegend(r) +
+  page += "</ol>\n";
+  if (!study_names.empty()) {
+    page +=
+        "<table class=\"figure-map\" id=\"figure-map\"><thead><tr><th>study</th><th>page</th>"
+        "<th>figures</th></tr></thead><tbody>\n";
+    for (std::size_t k = 0; k < study_names.size(); ++k) {
+      std::vector<std::size_t> mine;
+      for (std::size_t i = 0; i < plan.figures.size(); ++i) {
+        if (StudyOfSection(plan.figures[i].section) == study_names[k]) mine.push_back(i);
+      }
+      page += fmt::format(
+          "<tr><td><a href=\"#study-{0}\">{1}</a></td><td><a href=\"{2}\">{2}</a></td><td>{3}</td>"
+          "</tr>\n",
+          Slug(study_names[k]), EscapeHtml(study_names[k]), StudyPageFile(study_names[k]),
+          mine.empty() ? std::string("—") : FigureLinks(plan, mine, false));
+    }
+    page += "</tbody></table>\n";
+  }
+  if (!options.viewer.empty()) {
+    page += fmt::format(
+        "<p class=\"viewer\">Play the flights back in 3-D: <a href=\"{0}\">{0}</a>.</p>\n",
+        EscapeHtml(options.viewer));
+  }
+  page += "<p>Controller colours, the same in every figure:</p>\n" + ControllerLegend(r) +
           "</nav>\n<main>\n";
   page += body;
   page += Parameters(r) + Manifest(r) + FigureIndex(plan);
   page += "</main>\n</body>\n</html>\n";
-  return page;
+
+  std::vector<ReportPage> pages;
+  pages.push_back({"report.html", std::move(page)});
+  for (std::size_t k = 0; k < study_names.size(); ++k) {
+    std::string p = head(fmt::format("rotorlab report: {} — {}",
+                                     r.summary.value("name", "experiment"), study_names[k]));
+    p += fmt::format(
+        "<header id=\"top\">\n<p class=\"up\"><a href=\"report.html\">← report.html</a> "
+        "(experiment <code>{}</code>: every study, the statistics, the "
+        "parameters)</p>\n<h1>{}</h1>\n"
+        "<p class=\"lead\">Study <code>{}</code></p>\n</header>\n",
+        EscapeHtml(r.summary.value("name", "experiment")), EscapeHtml(study_titles[k]),
+        EscapeHtml(study_names[k]));
+    p += "<nav id=\"contents\">\n<h2>Contents</h2>\n<ol>\n";
+    for (const auto& [id, title] : study_contents[k]) {
+      p += fmt::format("<li><a href=\"#{}\">{}</a></li>\n", id, EscapeHtml(title));
+    }
+    p += "</ol>\n<p>Controller colours, the same in every figure:</p>\n" + ControllerLegend(r) +
+         "</nav>\n<main>\n";
+    p += fmt::format("<section class=\"study\" id=\"study-{}\">\n", Slug(study_names[k]));
+    if (study_body[k].empty()) {
+      p += fmt::format("<div class=\"study-intro\" id=\"intro-{}\"></div>\n", Slug(study_names[k]));
+    }
+    p += study_body[k];
+    if (!extra[k].empty()) {
+      p += "<section id=\"more-figures\">\n<h2>Metrics against the grid</h2>\n" + extra[k] +
+           BackLinks(true) + "</section>\n";
+    }
+    p += "</section>\n</main>\n</body>\n</html>\n";
+    pages.push_back({StudyPageFile(study_names[k]), std::move(p)});
+  }
+  return pages;
 }
 
 }  // namespace rotorlab::report

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -13,6 +14,7 @@
 #include "rotorlab/report/gnuplot.h"
 #include "rotorlab/report/html.h"
 #include "rotorlab/report/results.h"
+#include "rotorlab/report/tables.h"
 
 namespace rotorlab::report {
 namespace {
@@ -62,14 +64,39 @@ ReportSummary WriteReport(const std::filesystem::path& dir, const ReportOptions&
     std::vector<std::string> svgs;
     for (std::size_t i = 0; i < plan.figures.size(); ++i) {
       const Figure& f = plan.figures[i];
-      ReadText(fresh / (f.id + ".png"));  // present: gnuplot drew both terminals
-      svgs.push_back(InlineSvg(ReadText(fresh / (f.id + ".svg")), fmt::format("f{}-", i), f.title));
+      ReadText(fresh / (f.id + ".png"));  // present: gnuplot drew every terminal
+      ReadText(fresh / (f.id + ".pdf"));
+      // gnuplot repeats ids within a file; the figure's own SVG is made valid too.
+      const std::string svg = UniqueSvgIds(ReadText(fresh / (f.id + ".svg")));
+      io::WriteFileAtomic(fresh / (f.id + ".svg"), svg);
+      svgs.push_back(InlineSvg(svg, fmt::format("f{}-", i), f.title));
     }
-    const std::string html = FormatReportHtml(results, plan, svgs);
+    PageOptions page_options;
+    page_options.viewer = options.viewer;
+    const std::vector<ReportPage> pages = FormatReportPages(results, plan, svgs, page_options);
+    // The tables for papers (tables.h), from summary.json.
+    const fs::path tables = dir / "tables";
+    fs::create_directories(tables);
+    for (const TableFile& t : FormatTables(results)) {
+      io::WriteFileAtomic(tables / (t.stem + ".tex"), t.tex);
+      io::WriteFileAtomic(tables / (t.stem + ".csv"), t.csv);
+      ++summary.tables;
+    }
+    // Pages of an earlier report that this one no longer writes (a study renamed) go.
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      const std::string name = entry.path().filename().string();
+      if (!name.starts_with("report-") || !name.ends_with(".html")) continue;
+      const bool current = std::any_of(pages.begin(), pages.end(),
+                                       [&](const ReportPage& p) { return p.file == name; });
+      if (!current) fs::remove(entry.path(), ec);
+    }
     fs::remove_all(figures);
     fs::rename(fresh, figures);
     summary.html = dir / "report.html";
-    io::WriteFileAtomic(summary.html, html);
+    for (const ReportPage& p : pages) {
+      io::WriteFileAtomic(dir / p.file, p.html);
+      summary.pages.push_back(dir / p.file);
+    }
     summary.figures = plan.figures.size();
     summary.notes = plan.notes;
     return summary;

@@ -3,9 +3,11 @@
 // figures and one HTML page, from the files on disk only (results.h):
 //   DIR/figures/<id>.dat, <id>.gp   each figure's data (numbers copied from the result files) and
 //                                   its gnuplot script, which runs again by hand in that folder
-//   DIR/figures/<id>.png, <id>.svg  the figure, drawn by gnuplot (pngcairo and svg terminals)
-//   DIR/report.html                 the page: summary.md's tables, every figure as inline SVG, the
+//   DIR/figures/<id>.png, .svg, .pdf  the figure, drawn by gnuplot (pngcairo, svg, pdfcairo)
+//   DIR/tables/<study>.<scenario>.tex, .csv  the summary tables for papers (tables.h)
+//   DIR/report.html                 the page: summary.md's tables, links to every figure, the
 //                                   parameters of every group and the manifest
+//   DIR/report-<study>.html         one page per study: its tables and its figures (inline SVG)
 // The figures are drawn in a fresh folder that replaces figures/ only when every one of them is
 // done, and report.html is written atomically, so a failed report leaves the previous one whole
 // and never touches the experiment's own files.
@@ -20,11 +22,14 @@ namespace rotorlab::report {
 struct ReportOptions {
   std::string gnuplot = "gnuplot";  // program name (looked up on PATH) or path
   int jobs = 0;                     // gnuplot processes at once; 0 = hardware threads
+  std::string viewer;  // the 3-D viewer page the report links ("view.html"); empty: none
 };
 
 struct ReportSummary {
-  std::filesystem::path html;
+  std::filesystem::path html;                // report.html
+  std::vector<std::filesystem::path> pages;  // report.html and the study pages
   std::size_t figures = 0;
+  std::size_t tables = 0;             // tables/<study>.<scenario>.tex and .csv pairs
   std::vector<std::string> notes;     // what the figures leave out, and why
   std::vector<std::string> warnings;  // gnuplot's warnings, one per line
 };

@@ -42,7 +42,7 @@ SimLog MakeLog(double seconds, double k) {
     log.Set(LogColumn::kXRef, std::sin(0.5 * t));
     log.Set(LogColumn::kYRef, std::cos(0.5 * t));
     log.Set(LogColumn::kZRef, 0.1 * t + 0.02 * k);
-    log.Set(LogColumn::kZHat, 0.1 * t + 0.001);
+    log.Set(LogColumn::kZHat, 0.1 * t + 0.02 * std::sin(3.0 * t));
     log.Set(LogColumn::kGpsZ, 0.1 * std::floor(10.0 * t) / 10.0);
     log.Set(LogColumn::kDx, t > 2.0 ? 0.5 : 0.0);
     log.Set(LogColumn::kDhatX, t > 2.2 ? 0.45 : 0.0);
@@ -281,7 +281,7 @@ TEST(PlanFigures, AllZeroBarsSayZero) {
   const Figure* bars = Find(plan, "s1.st.metrics");
   ASSERT_NE(bars, nullptr);
   const std::string& body = bars->body;
-  const std::size_t panel = body.find("set title \"chattering_pct");
+  const std::size_t panel = body.find("set title \"Chattering");
   ASSERT_NE(panel, std::string::npos);
   const std::size_t next = body.find("plot ", panel);
   const std::string before_plot = body.substr(0, next);
@@ -291,27 +291,64 @@ TEST(PlanFigures, AllZeroBarsSayZero) {
   EXPECT_NE(setup.find("set label 10 \"0\" at 0,"), std::string::npos) << setup;
   EXPECT_NE(setup.find("set label 11 \"0\" at 1,"), std::string::npos) << setup;
   EXPECT_NE(setup.find("set yrange [0:1]"), std::string::npos) << setup;
-  // The panels with numbers keep their automatic range.
-  EXPECT_NE(body.find("set yrange [0:*]"), std::string::npos);
+  // A panel with numbers gets room above its tallest whisker: rmse_pos_m's interval ends at
+  // 0.25, so the axis ends at the next step, 0.3.
+  EXPECT_NE(body.find("set yrange [0:0.3]"), std::string::npos) << body;
+}
+
+// Whiskers only where the runs differ: chattering_pct has no interval (ci95 null), rmse_pos_m
+// has one; a metric whose runs are identical (sd 0) gets none either, and the title says so.
+TEST(PlanFigures, IntervalsOnlyWhereRunsDiffer) {
+  Results results = MakeResults({{"a"}, {"b"}});
+  const auto whiskers = [](const Figure& f) {
+    int n = 0;
+    for (std::size_t i = f.body.find("with vectors"); i != std::string::npos;
+         i = f.body.find("with vectors", i + 1)) {
+      ++n;
+    }
+    return n;
+  };
+  {
+    const FigurePlan plan = PlanFigures(results);
+    const Figure* bars = Find(plan, "s1.st.metrics");
+    ASSERT_NE(bars, nullptr);
+    EXPECT_EQ(whiskers(*bars), 1);  // rmse_pos_m only
+    EXPECT_NE(bars->title.find("95 % CI where the runs differ"), std::string::npos) << bars->title;
+  }
+  for (json& g : results.summary["groups"]) {
+    json& m = g["metrics"]["rmse_pos_m"];
+    m["sd"] = 0.0;
+  }
+  const FigurePlan plan = PlanFigures(results);
+  const Figure* bars = Find(plan, "s1.st.metrics");
+  ASSERT_NE(bars, nullptr);
+  EXPECT_EQ(whiskers(*bars), 0);
+  EXPECT_NE(bars->title.find("identical runs"), std::string::npos) << bars->title;
 }
 
 // gnuplot 5.4 carries the multiplot fill order from one script to the next even over
 // `reset session`, and the report draws many scripts in one gnuplot: each layout must say its own.
-TEST(PlanFigures, EveryMultiplotStatesItsFillOrder) {
+// gnuplot 5.4 carries a multiplot's fill order over `reset session`; the figures place every
+// panel at explicit margins instead of relying on a layout's order, and every panel stays on the
+// canvas.
+TEST(PlanFigures, EveryPanelSitsAtExplicitMarginsOnTheCanvas) {
   const FigurePlan plan = PlanFigures(MakeResults({{"a"}, {"b"}}));
-  int layouts = 0;
+  int panels = 0;
   for (const Figure& f : plan.figures) {
     std::istringstream body(FigureScript(f));
     for (std::string line; std::getline(body, line);) {
-      if (line.find("set multiplot layout") == std::string::npos) continue;
-      ++layouts;
-      EXPECT_TRUE(line.find(" rowsfirst ") != std::string::npos ||
-                  line.find(" columnsfirst ") != std::string::npos)
-          << f.id << ": " << line;
-      EXPECT_NE(line.find(" downwards "), std::string::npos) << f.id << ": " << line;
+      EXPECT_EQ(line.find("set multiplot layout"), std::string::npos) << f.id << ": " << line;
+      for (const char* side : {"set lmargin at screen ", "set rmargin at screen ",
+                               "set bmargin at screen ", "set tmargin at screen "}) {
+        if (!line.starts_with(side)) continue;
+        ++panels;
+        const double at = std::stod(line.substr(std::string(side).size()));
+        EXPECT_GT(at, 0.0) << f.id << ": " << line;
+        EXPECT_LT(at, 1.0) << f.id << ": " << line;
+      }
     }
   }
-  EXPECT_GE(layouts, 4);
+  EXPECT_GE(panels, 40);
 }
 
 TEST(PlanFigures, EveryControllerKeepsItsColour) {
@@ -389,34 +426,101 @@ TEST(ReportHtml, InlineSvgPrefixesIdsAndReferences) {
   EXPECT_NE(out.find("<title>A &amp; B</title>"), std::string::npos) << out;
 }
 
-TEST(ReportHtml, PageHoldsEveryTableAndFigureAndFetchesNothing) {
+// Every id="..." of a page, each once.
+void ExpectUniqueIds(const std::string& html, const std::string& page) {
+  std::map<std::string, int> ids;
+  for (std::size_t i = html.find(" id=\""); i != std::string::npos;
+       i = html.find(" id=\"", i + 1)) {
+    const std::size_t a = i + 5;
+    ++ids[html.substr(a, html.find('"', a) - a)];
+  }
+  for (const auto& [id, n] : ids) EXPECT_EQ(n, 1) << page << ": id " << id;
+}
+
+void ExpectSelfContained(const std::string& html, const std::string& page) {
+  EXPECT_EQ(html.find("<script"), std::string::npos) << page;
+  EXPECT_EQ(html.find("<link"), std::string::npos) << page;
+  EXPECT_EQ(html.find("src="), std::string::npos) << page;
+  EXPECT_EQ(html.find("url(http"), std::string::npos) << page;
+  EXPECT_EQ(html.find("@import"), std::string::npos) << page;
+  EXPECT_EQ(html.find("http://"), std::string::npos) << page;
+  EXPECT_EQ(html.find("https://"), std::string::npos) << page;
+}
+
+TEST(ReportHtml, PagesHoldEveryTableAndFigureAndFetchNothing) {
   const Results results = MakeResults({{"a"}, {"b"}});
   const FigurePlan plan = PlanFigures(results);
   std::vector<std::string> svgs;
   for (std::size_t i = 0; i < plan.figures.size(); ++i) {
-    svgs.push_back(fmt::format("<svg viewBox=\"0 0 1 1\"><title>f{}</title></svg>", i));
+    // gnuplot's own ids repeat within a file and across files.
+    svgs.push_back(
+        InlineSvg("<svg viewBox=\"0 0 1 1\"><title>Gnuplot</title><g "
+                  "id=\"gnuplot_plot_1a\"></g><g id=\"gnuplot_plot_1a\"></g></svg>",
+                  fmt::format("f{}-", i), plan.figures[i].id));
   }
-  const std::string html = FormatReportHtml(results, plan, svgs);
+  const std::vector<ReportPage> pages = FormatReportPages(results, plan, svgs, {"view.html"});
+  ASSERT_EQ(pages.size(), 2u);
+  EXPECT_EQ(pages[0].file, "report.html");
+  EXPECT_EQ(pages[1].file, "report-st.html");
+  const std::string& html = pages[0].html;
+  const std::string& study = pages[1].html;
   for (const char* id :
        {"id=\"table6-st-s1\"", "id=\"table2-st-s1\"", "id=\"stats-s1.a\"", "id=\"study-st\"",
         "id=\"study-st-s1\"", "id=\"parameters\"", "id=\"manifest\"", "id=\"manifest-table\"",
-        "id=\"figures\"", "id=\"appendix\"", "id=\"controller-colours\""}) {
+        "id=\"figures\"", "id=\"appendix\"", "id=\"controller-colours\"", "id=\"intro-st\"",
+        "id=\"figure-map\""}) {
     EXPECT_NE(html.find(id), std::string::npos) << id;
   }
-  for (const Figure& f : plan.figures) {
-    const std::size_t at = html.find(fmt::format("<figure class=\"fig\" id=\"fig-{}\">", f.id));
-    ASSERT_NE(at, std::string::npos) << f.id;
-    // Its figure sits inside the scenario's section, before the appendix.
-    EXPECT_GT(at, html.find("id=\"study-st-s1\""));
-    EXPECT_LT(at, html.find("id=\"appendix\""));
+  // The study page: its tables, its introduction and every figure inline, inside its scenario.
+  for (const char* id : {"id=\"table6-st-s1\"", "id=\"table2-st-s1\"", "id=\"study-st-s1\"",
+                         "id=\"intro-st\"", "id=\"contents\""}) {
+    EXPECT_NE(study.find(id), std::string::npos) << id;
   }
-  EXPECT_EQ(html.find("<script"), std::string::npos);
-  EXPECT_EQ(html.find("<link"), std::string::npos);
-  EXPECT_EQ(html.find("src="), std::string::npos);
-  EXPECT_EQ(html.find("url(http"), std::string::npos);
-  EXPECT_EQ(html.find("@import"), std::string::npos);
+  for (const Figure& f : plan.figures) {
+    const std::size_t at = study.find(fmt::format("<figure class=\"fig\" id=\"fig-{}\">", f.id));
+    ASSERT_NE(at, std::string::npos) << f.id;
+    EXPECT_GT(at, study.find("id=\"study-st-s1\"")) << f.id;
+    EXPECT_LT(at, study.find("<svg", at)) << f.id;
+    // One click from report.html's contents, one from the study page's.
+    const std::string link = fmt::format("href=\"report-st.html#fig-{}\"", f.id);
+    EXPECT_LT(html.find(link), html.find("</nav>")) << f.id;
+    EXPECT_LT(study.find(fmt::format("href=\"#fig-{}\"", f.id)), study.find("</nav>")) << f.id;
+    EXPECT_EQ(html.find(fmt::format("<figure class=\"fig\" id=\"fig-{}\">", f.id)),
+              std::string::npos);
+  }
+  // The scenario links its viewer; every section links back to the contents.
+  EXPECT_NE(html.find("href=\"view.html#scenario=s1\""), std::string::npos);
+  EXPECT_NE(study.find("href=\"view.html#scenario=s1\""), std::string::npos);
+  for (const auto& [page, text] : {std::pair{"report.html", html}, std::pair{"study", study}}) {
+    ExpectUniqueIds(text, page);
+    ExpectSelfContained(text, page);
+    std::size_t sections = 0, backs = 0;
+    for (std::size_t i = text.find("</section>"); i != std::string::npos;
+         i = text.find("</section>", i + 1)) {
+      ++sections;
+      const std::size_t back = text.rfind("href=\"#contents\"", i);
+      const std::size_t open = text.rfind("<section", i);
+      backs += back != std::string::npos && back > open ? 1 : 0;
+    }
+    EXPECT_GE(sections, 2u) << page;
+    EXPECT_GE(backs + 1, sections) << page;  // the study page's outer wrapper has none of its own
+  }
   EXPECT_NE(html.find("<td class=\"pass\">PASS</td>"), std::string::npos);
   EXPECT_NE(html.find("<li>one two</li>"), std::string::npos);  // Comparability, continued line
+}
+
+TEST(ReportHtml, RepeatedSvgIdsBecomeUnique) {
+  const std::string svg =
+      "<svg><g id='gnuplot_plot_1a'><path d='M0'/></g><g id='gnuplot_plot_1a'/>"
+      "<g id=\"x\"/><use xlink:href='#gnuplot_plot_1a'/></svg>";
+  const std::string out = UniqueSvgIds(svg);
+  EXPECT_NE(out.find("id='gnuplot_plot_1a'"), std::string::npos);
+  EXPECT_NE(out.find("id='gnuplot_plot_1a-2'"), std::string::npos);
+  EXPECT_NE(out.find("id=\"x\""), std::string::npos);
+  EXPECT_NE(out.find("href='#gnuplot_plot_1a'"), std::string::npos);
+  const std::string inlined = InlineSvg(svg, "f3-", "t");
+  EXPECT_NE(inlined.find("id='f3-gnuplot_plot_1a-2'"), std::string::npos);
+  EXPECT_NE(inlined.find("href='#f3-gnuplot_plot_1a'"), std::string::npos);
 }
 
 }  // namespace
