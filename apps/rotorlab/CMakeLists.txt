@@ -30,7 +30,7 @@ rotorlab_target_defaults(rotorlab_cli_mpi)
 
 add_executable(rotorlab main.cc cmd_list.cc cmd_validate.cc cmd_simulate.cc cmd_analyze.cc
                         cmd_export_fll.cc cmd_run.cc cmd_sweep.cc cmd_merge.cc cmd_tune.cc
-                        cmd_report.cc experiment_session.cc progress.cc cli_support.cc)
+                        cmd_report.cc cmd_view.cc experiment_session.cc progress.cc cli_support.cc)
 # CLI11 (Debian's 2.1, header-only) costs ~10 s of compile per file that parses options, nearly all
 # of the CLI's build time: compiling the subcommands in two unity batches instead of 14 files saves
 # CI two minutes. Keep file-local names unique across apps/rotorlab (anonymous namespaces merge).

@@ -3,13 +3,17 @@
 // it, `rotorlab run --report` too.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.h"
+#include "rotorlab/io/file_writer.h"
 #include "rotorlab/report/gnuplot.h"
 #include "rotorlab/report/report.h"
 #include "rotorlab/report/results.h"
+#include "rotorlab/report/viewer.h"
 
 namespace rotorlab::cli {
 namespace {
@@ -33,10 +37,26 @@ int WriteExperimentReport(const std::string& dir, int jobs, const std::string& g
     report::ReportOptions options;
     options.jobs = jobs;
     options.gnuplot = gnuplot;
+    // The 3-D viewer of the experiment's traced runs, which the report links scenario by scenario
+    // (rotorlab view DIR writes the same page). An experiment without traces (a sweep) has none.
+    std::string viewer;
+    std::optional<report::ViewerSummary> view;
+    try {
+      report::ViewerSummary vs;
+      viewer = report::FormatViewerPage(dir, {}, &vs);
+      view = vs;
+      options.viewer = "view.html";
+    } catch (const report::ReportInputError&) {
+      viewer.clear();
+    } catch (const report::ToolError& e) {
+      fmt::print(stderr, "rotorlab report: no 3-D viewer: {}\n", e.what());
+    }
     const report::ReportSummary s = report::WriteReport(dir, options);
+    if (view) io::WriteFileAtomic(std::filesystem::path(dir) / "view.html", viewer);
     for (const std::string& w : s.warnings) fmt::print(stderr, "rotorlab report: gnuplot: {}\n", w);
     if (!quiet) {
-      fmt::print("report: {} figures -> {}\n", s.figures, s.html.string());
+      fmt::print("report: {} figures, {} tables, {} pages{} -> {}\n", s.figures, s.tables,
+                 s.pages.size(), view ? ", 3-D viewer view.html" : "", s.html.string());
     }
     return kExitOk;
   } catch (const report::ReportInputError& e) {

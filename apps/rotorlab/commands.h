@@ -28,6 +28,7 @@ void RegisterTune(CLI::App& app, int& exit_code);
 void RegisterSweep(CLI::App& app, int& exit_code);
 void RegisterMerge(CLI::App& app, int& exit_code);
 void RegisterReport(CLI::App& app, int& exit_code);
+void RegisterView(CLI::App& app, int& exit_code);
 
 // `rotorlab report DIR` (cmd_report.cc), also the last step of `reproduce` and `run --report`:
 // prints its errors (one line) and returns the exit code.

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   rotorlab::cli::RegisterSweep(app, exit_code);
   rotorlab::cli::RegisterMerge(app, exit_code);
   rotorlab::cli::RegisterReport(app, exit_code);
+  rotorlab::cli::RegisterView(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -96,8 +96,7 @@ std::pair<double, double> PaddedRange(std::pair<double, double> data, double min
                                       double pad_fraction) {
   double lo = data.first, hi = data.second;
   double span = hi - lo;
-  const double pad = span > 0.0 ? pad_fraction * span
-                                 : std::max(1e-3 * std::abs(lo), 1e-6);
+  const double pad = span > 0.0 ? pad_fraction * span : std::max(1e-3 * std::abs(lo), 1e-6);
   lo -= pad;
   hi += pad;
   span = hi - lo;
@@ -125,8 +124,7 @@ double BarTop(double largest) {
   return std::stod(fmt::format("{:.12g}", std::ceil(largest * 1.08 / step) * step));
 }
 
-bool Coincide(std::span<const double> a, std::span<const double> b, double span,
-              double fraction) {
+bool Coincide(std::span<const double> a, std::span<const double> b, double span, double fraction) {
   const std::size_t n = std::min(a.size(), b.size());
   if (n == 0 || !(span > 0.0)) return false;
   const double tol = fraction * span;

@@ -1755,7 +1755,7 @@ class Planner {
         const MetricText words = DescribeMetric(metric);
         const std::string unit = unit_of(metric);
         Figure& f = Add(fmt::format("sweep.{}.{}", KeySlug(axis.key), metric), section);
-        f.title = fmt::format("{} against {} — {}", words.title, axis.key, counts);
+        f.title = fmt::format("{} against {}\n{}", words.title, axis.key, counts);
         f.sources = "summary.json (grid.points[].groups)";
         DataFile data;
         std::string body;
@@ -1811,12 +1811,12 @@ class Planner {
         grid.left_px = LeftMarginPx(ticks.label_px);
         grid.hgap_px = LeftMarginPx(ticks.label_px) + 10.0;
         grid.right_px = std::max(170.0, LegendPx(legend));
-        grid.top_px = 100.0;
+        grid.top_px = 118.0;
         grid.vgap_px = 90.0;
         const std::vector<Box> boxes = Boxes(f, grid);
         std::string& b = f.body;
         b = Preamble() + fmt::format("set multiplot title {} font title_font\n", Q(f.title)) +
-            KeyAt(f, grid.right_px, 100.0) + YTicks(ticks) +
+            KeyAt(f, grid.right_px, 118.0) + YTicks(ticks) +
             fmt::format("set ylabel {}\nset xlabel {}\n", Q(AxisLabel(words.axis, unit)),
                         Q(axis.key));
         if (numeric) {
@@ -1900,12 +1900,13 @@ class Planner {
       const std::string unit = unit_of(metric);
       Figure& f = Add(
           fmt::format("sweep.heatmap.{}.{}.{}", KeySlug(ax.key), KeySlug(ay.key), metric), section);
-      f.title = fmt::format("{}: mean over the seeds on {} × {} — {}", words.title, ax.key, ay.key,
+      f.title = fmt::format("{}: mean over the seeds on {} × {}\n{}", words.title, ax.key, ay.key,
                             counts);
       f.sources = "summary.json (grid.points[].groups)";
       f.caption = fmt::format(
           "The mean of {} ({}) over the {} seeds at each grid point, one map per {}; the colour "
-          "scale is shared and every cell prints its value (blank: undefined).{}",
+          "scale (light to dark orange, not a controller colour) is shared and every cell prints "
+          "its value (blank: undefined).{}",
           words.title, metric, seeds, scenarios.size() > 1 ? "scenario × controller" : "controller",
           axes.size() > 2 ? " The other grid axes are held at their first values." : "");
       DataFile data;
@@ -1940,15 +1941,15 @@ class Planner {
       grid.left_px = LeftMarginPx(label);
       grid.hgap_px = LeftMarginPx(label) + 10.0;
       grid.right_px = 150.0;
-      grid.top_px = 100.0;
+      grid.top_px = 118.0;
       grid.vgap_px = 90.0;
       const std::vector<Box> boxes = Boxes(f, grid);
       const auto range = extent.value_or(std::pair{0.0, 1.0});
       std::string& b = f.body;
       b = Preamble() + fmt::format("set multiplot title {} font title_font\n", Q(f.title)) +
           "unset key\nset datafile missing \"NaN\"\n"
-          "set palette defined (0 \"#440154\", 1 \"#3b528b\", 2 \"#21918c\", 3 \"#5ec962\", 4 "
-          "\"#fde725\")\n" +
+          "set style fill solid 1.0 noborder\n"
+          "set palette defined (0 \"#fff5eb\", 1 \"#fdd0a2\", 2 \"#fd8d3c\", 3 \"#d94801\")\n" +
           fmt::format("set cbrange [{}:{}]\n", Num(range.first),
                       Num(range.second > range.first ? range.second : range.first + 1.0)) +
           fmt::format("set xrange [-0.5:{}]\nset yrange [-0.5:{}]\n",
@@ -1972,7 +1973,7 @@ class Planner {
         b += k + 1 == panels.size() ? "set colorbox\n" : "unset colorbox\n";
         b += fmt::format(
             "plot \"{0}.dat\" index {1} using 1:2:3 with image notitle, \\\n  \"\" index {1} "
-            "using 1:2:(sprintf(\"%.3g\", $3)) with labels textcolor rgb \"#ffffff\" front "
+            "using 1:2:(sprintf(\"%.3g\", $3)) with labels textcolor rgb \"#000000\" "
             "notitle\n",
             f.id, blocks[k]);
       }

@@ -107,8 +107,8 @@ std::vector<std::string> MetricsOf(bool step, bool disturbed) {
 
 std::string UnitOf(const std::vector<Row>& rows, const std::string& metric) {
   for (const Row& r : rows) {
-    const json ms = r.group->contains("metrics") ? (*r.group)["metrics"].value(metric, json())
-                                                 : json();
+    const json ms =
+        r.group->contains("metrics") ? (*r.group)["metrics"].value(metric, json()) : json();
     if (ms.is_object() && ms.contains("unit") && ms["unit"].is_string())
       return ms["unit"].get<std::string>();
   }
@@ -132,7 +132,8 @@ TableFile Format(const std::string& study, const std::string& study_title,
       study, scenario, study_title, seeds);
   x += fmt::format("\\begin{{tabular}}{{{}}}\n\\toprule\n", cols);
   std::vector<std::string> head;
-  for (const std::string& k : key_names) head.push_back(fmt::format("\\texttt{{{}}}", TexEscape(k)));
+  for (const std::string& k : key_names)
+    head.push_back(fmt::format("\\texttt{{{}}}", TexEscape(k)));
   head.emplace_back("controller");
   head.emplace_back("runs");
   for (const std::string& m : metrics) {
@@ -171,13 +172,14 @@ TableFile Format(const std::string& study, const std::string& study_title,
     crow.insert(crow.end(), {runs, failures});
     for (const std::string& m : metrics) {
       const json ms = g.contains("metrics") ? g["metrics"].value(m, json()) : json();
-      const std::optional<double> mean = ms.is_object() ? Number(ms.value("mean", json())) : std::nullopt;
+      const std::optional<double> mean =
+          ms.is_object() ? Number(ms.value("mean", json())) : std::nullopt;
       std::optional<double> half;
       if (ms.is_object()) {
         const json ci = ms.value("ci95", json());
         if (ci.is_array() && ci.size() == 2) {
-          const Spread sp = IntervalIfRunsDiffer(Number(ms.value("sd", json())), Number(ci[0]),
-                                                 Number(ci[1]));
+          const Spread sp =
+              IntervalIfRunsDiffer(Number(ms.value("sd", json())), Number(ci[0]), Number(ci[1]));
           if (sp.any()) half = 0.5 * (*sp.high - *sp.low);
         }
       }
@@ -188,7 +190,8 @@ TableFile Format(const std::string& study, const std::string& study_title,
         continue;
       }
       const auto [m_text, h_text] = RoundWithInterval(*mean, half);
-      cells.push_back(half ? fmt::format("${} \\pm {}$", m_text, h_text) : fmt::format("${}$", m_text));
+      cells.push_back(half ? fmt::format("${} \\pm {}$", m_text, h_text)
+                           : fmt::format("${}$", m_text));
       crow.push_back(fmt::format("{}", *mean));
       crow.push_back(half ? fmt::format("{}", *half) : "");
     }
@@ -213,7 +216,8 @@ std::pair<std::string, std::string> RoundWithInterval(double mean, std::optional
   const double scale = std::pow(10.0, place);
   const double h = std::round(*half / scale) * scale;
   const double m = std::round(mean / scale) * scale;
-  return {fmt::format("{:.{}f}", m == 0.0 ? 0.0 : m, decimals), fmt::format("{:.{}f}", h, decimals)};
+  return {fmt::format("{:.{}f}", m == 0.0 ? 0.0 : m, decimals),
+          fmt::format("{:.{}f}", h, decimals)};
 }
 
 std::vector<TableFile> FormatTables(const Results& r) {
@@ -232,8 +236,8 @@ std::vector<TableFile> FormatTables(const Results& r) {
       for (const GroupRun& g : r.groups) {
         if (g.scenario == scenario && g.params) params = &*g.params;
       }
-      const bool step = params != nullptr && MakeRunMetricContext(*params).reference_kind ==
-                                                  ReferenceKind::kStep;
+      const bool step =
+          params != nullptr && MakeRunMetricContext(*params).reference_kind == ReferenceKind::kStep;
       const bool disturbed = params != nullptr && DisturbanceOnset(*params).has_value();
       std::vector<Row> rows;
       const auto add = [&](const json& groups, std::vector<std::string> prefix) {

@@ -81,6 +81,7 @@ struct Png {
   std::size_t colours = 0;      // distinct RGB values (counted up to 5000)
   double off_background = 0.0;  // share of pixels that differ from the top-left one
   bool decoded = false;
+  std::vector<unsigned char> image;  // the unfiltered pixels, row by row
 };
 
 std::uint32_t Be32(const std::string& s, std::size_t at) {
@@ -172,6 +173,7 @@ Png ReadPng(const fs::path& path) {
   png.colours = seen.size();
   png.off_background = static_cast<double>(off) / static_cast<double>(pixels);
   png.decoded = true;
+  png.image = std::move(image);
 #endif
   return png;
 }
@@ -192,6 +194,42 @@ void ExpectNotBlank(const fs::path& path, std::uint32_t width, std::uint32_t min
 }
 
 // ---------------------------------------------------------------- the fixture
+
+bool HaveChromium() {
+  return std::system("command -v chromium >/dev/null 2>&1") == 0;
+}
+
+// Headless Chromium on a page, bounded in time, with every network request made to fail (a proxy
+// that is not there, names that do not resolve), so that a page that needs the network shows it.
+// `what`: "--dump-dom" (written to `out`) or "--screenshot=<file>".
+int Chromium(const fs::path& scratch, const std::string& url, const std::string& what,
+             const fs::path& out, const std::string& size = "1280,800") {
+  static int n = 0;
+  const fs::path profile = scratch / ("chromium-profile-" + std::to_string(++n));
+  fs::create_directories(profile);
+  const std::string cmd =
+      "timeout 90 chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
+      "--disable-component-update --disable-sync --no-first-run --hide-scrollbars "
+      "--proxy-server=http://127.0.0.1:9 --host-resolver-rules=\"MAP * ~NOTFOUND\" "
+      "--virtual-time-budget=8000 --user-data-dir=" +
+      profile.string() + " --window-size=" + size + " " + what + " '" + url + "' > " +
+      out.string() + " 2> " + (scratch / "chromium.err").string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// The viewer page in Chromium at `hash`: the title and #viewer-status of its DOM once loaded.
+std::pair<std::string, std::string> ViewerDom(const fs::path& scratch, const fs::path& page,
+                                              const std::string& hash) {
+  const fs::path dom = scratch / "viewer-dom.html";
+  EXPECT_EQ(Chromium(scratch, "file://" + fs::absolute(page).string() + hash, "--dump-dom", dom), 0)
+      << ReadFile(scratch / "chromium.err");
+  const std::string html = ReadFile(dom);
+  std::smatch title, status;
+  std::regex_search(html, title, std::regex("<title>([^<]*)</title>"));
+  std::regex_search(html, status, std::regex("id=\"viewer-status\"[^>]*>([^<]*)<"));
+  return {title.size() > 1 ? title[1].str() : "", status.size() > 1 ? status[1].str() : ""};
+}
 
 int Shell(const std::string& cmd) {
   const int status = std::system(cmd.c_str());
@@ -246,6 +284,7 @@ class ReportCli : public rotorlab::cli_test::CliTest {
   void CheckEveryFigureIsDrawn();
   void CheckFigureDataHoldTheNumbersOfTheResultFiles();
   void CheckChromiumShowsTheTablesAndEveryFigure();
+  void CheckPapersPagesAndViewer();
 
   static inline fs::path shared_;
   static inline int run_exit_ = -1;
@@ -264,21 +303,70 @@ TEST_F(ReportCli, TinyExperimentReport) {
     SCOPED_TRACE("headless Chromium");
     ASSERT_NO_FATAL_FAILURE(CheckChromiumShowsTheTablesAndEveryFigure());
   }
+  {
+    SCOPED_TRACE("PDF figures, LaTeX tables, study pages, the experiment's viewer");
+    ASSERT_NO_FATAL_FAILURE(CheckPapersPagesAndViewer());
+  }
+}
+
+void ReportCli::CheckPapersPagesAndViewer() {
+  for (const std::string& id : FigureIds(ReadFile(Out() / "report-tiny.html"))) {
+    const std::string pdf = ReadFile(Out() / "figures" / (id + ".pdf"));
+    EXPECT_TRUE(pdf.starts_with("%PDF-")) << id;
+    EXPECT_GT(pdf.size(), 5000u) << id;
+  }
+  for (const char* stem : {"tiny.s1-paper", "tiny.s7-step"}) {
+    const std::string tex = ReadFile(Out() / "tables" / (std::string(stem) + ".tex"));
+    for (const char* rule :
+         {"\\toprule", "\\midrule", "\\bottomrule", "\\texttt{fsmc}", "\\texttt{dlsdf}"}) {
+      EXPECT_NE(tex.find(rule), std::string::npos) << stem << ": " << rule;
+    }
+    // Values with their half-widths where the seeds differ; the noise-free step's runs are
+    // identical, so its values stand alone.
+    EXPECT_EQ(tex.find(" \\pm ") != std::string::npos, std::string(stem) == "tiny.s1-paper")
+        << stem;
+    EXPECT_NE(tex.find("(m)"), std::string::npos) << stem;  // units in the header
+    const Table csv = ReadCsv(Out() / "tables" / (std::string(stem) + ".csv"));
+    ASSERT_EQ(csv.rows.size(), 2u) << stem;
+    EXPECT_EQ(csv.header.at(0), "study");
+  }
+  // The table's mean is summary.json's.
+  const json summary = json::parse(ReadFile(Out() / "summary.json"));
+  const Table csv = ReadCsv(Out() / "tables" / "tiny.s1-paper.csv");
+  for (const json& g : summary["groups"]) {
+    if (g["scenario"] != "s1-paper") continue;
+    for (std::size_t r = 0; r < csv.rows.size(); ++r) {
+      if (csv.rows[r][csv.Col("controller")] != g["controller"]) continue;
+      EXPECT_EQ(csv.At(r, "rmse_pos_m mean [m]"), g["metrics"]["rmse_pos_m"]["mean"].get<double>());
+    }
+  }
+  // report.html stays small and links each study page; the viewer is beside it.
+  EXPECT_LT(fs::file_size(Out() / "report.html"), 5u * 1024 * 1024);
+  const std::string html = ReadFile(Out() / "report.html");
+  EXPECT_NE(html.find("href=\"report-tiny.html#fig-s1-paper.tiny.position\""), std::string::npos);
+  EXPECT_NE(html.find("href=\"view.html#scenario=s7-step\""), std::string::npos);
+  ASSERT_TRUE(fs::exists(Out() / "view.html"));
+  if (!HaveChromium()) GTEST_SKIP() << "chromium is not installed (scripts/setup installs it)";
+  const auto [title, status] = ViewerDom(dir_, Out() / "view.html", "#scenario=s7-step&t=2");
+  EXPECT_TRUE(title.starts_with("rotorlab view")) << title;
+  EXPECT_EQ(status, "ready: 81 samples");  // 8 s of trace at 10 Hz, both ends
 }
 
 void ReportCli::CheckEveryFigureIsDrawn() {
   const std::string out = ReadFile(shared_ / "run.out");
-  EXPECT_NE(out.find("report: 14 figures -> "), std::string::npos) << out;
+  EXPECT_NE(out.find("report: 13 figures, 2 tables, 2 pages, 3-D viewer view.html -> "),
+            std::string::npos)
+      << out;
   EXPECT_EQ(ReadFile(shared_ / "run.err").find("gnuplot:"), std::string::npos)
       << "gnuplot warned:\n"
       << ReadFile(shared_ / "run.err");
-  const std::vector<std::string> ids = FigureIds(ReadFile(Out() / "report.html"));
+  const std::vector<std::string> ids = FigureIds(ReadFile(Out() / "report-tiny.html"));
   const std::set<std::string> expected = {
       "s1-paper.tiny.position",    "s1-paper.tiny.metrics",    "s1-paper.dlsdf.estimator",
       "s1-paper.dlsdf.observer",   "s1-paper.fsmc.trajectory", "s1-paper.fsmc.inputs",
       "s1-paper.dlsdf.trajectory", "s1-paper.dlsdf.inputs",    "s7-step.tiny.position",
-      "s7-step.tiny.step",         "s7-step.tiny.metrics",     "s7-step.dlsdf.estimator",
-      "s7-step.fsmc.inputs",       "s7-step.dlsdf.inputs"};
+      "s7-step.tiny.step",         "s7-step.tiny.metrics",     "s7-step.fsmc.inputs",
+      "s7-step.dlsdf.inputs"};
   EXPECT_EQ(std::set<std::string>(ids.begin(), ids.end()), expected);
   EXPECT_EQ(ids.size(), expected.size());  // each once
   for (const std::string& id : ids) {
@@ -309,7 +397,9 @@ void ReportCli::CheckEveryFigureIsDrawn() {
   const std::string before = ReadFile(Out() / "report.html");
   const Result again = Run("report " + Out().string() + " --jobs 2");
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_NE(again.out.find("report: 14 figures -> "), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("report: 13 figures, 2 tables, 2 pages, 3-D viewer view.html -> "),
+            std::string::npos)
+      << again.out;
   EXPECT_EQ(ReadFile(Out() / "report.html"), before);
 }
 
@@ -448,15 +538,96 @@ void ReportCli::CheckChromiumShowsTheTablesAndEveryFigure() {
         "stats-s7-step.dlsdf", "manifest-table", "parameters", "controller-colours"}) {
     EXPECT_NE(html.find("id=\"" + id + "\""), std::string::npos) << id;
   }
-  const std::vector<std::string> ids = FigureIds(ReadFile(Out() / "report.html"));
-  ASSERT_EQ(ids.size(), 14u);
+  // The figures are on the study's page, as inline SVG.
+  const fs::path study_dom = dir_ / "study-dom.html";
+  ASSERT_EQ(Chromium(dir_, "file://" + fs::absolute(Out() / "report-tiny.html").string(),
+                     "--dump-dom", study_dom),
+            0)
+      << ReadFile(dir_ / "chromium.err");
+  const std::string study = ReadFile(study_dom);
+  const std::vector<std::string> ids = FigureIds(ReadFile(Out() / "report-tiny.html"));
+  ASSERT_EQ(ids.size(), 13u);
   for (const std::string& id : ids) {
-    const std::size_t at = html.find("id=\"fig-" + id + "\"");
+    EXPECT_NE(html.find("href=\"report-tiny.html#fig-" + id + "\""), std::string::npos) << id;
+    const std::string& page = study;
+    const std::size_t at = page.find("id=\"fig-" + id + "\"");
     ASSERT_NE(at, std::string::npos) << id;
-    const std::size_t svg = html.find("<svg", at);
-    EXPECT_LT(svg, html.find("</figure>", at)) << id << ": no inline SVG";
+    const std::size_t svg = page.find("<svg", at);
+    EXPECT_LT(svg, page.find("</figure>", at)) << id << ": no inline SVG";
   }
   ExpectNotBlank(shot, 1280, 2400);
+}
+
+// `rotorlab view` on a simulate folder, as a user opens it (issue 17): headless Chromium, every
+// request to the network failing, loads the page from file://; it reaches "ready", and the
+// screenshots at #t=0 and #t=30 are drawn (not blank) and differ.
+class ViewCli : public rotorlab::cli_test::CliTest {};
+
+TEST_F(ViewCli, PlaysASimulatedFlightInChromium) {
+  const Result sim = Run("simulate s1-paper --set horizon_s=35 --out " + (dir_ / "sim").string());
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const Result view = Run("view " + (dir_ / "sim").string());
+  ASSERT_EQ(view.exit_code, 0) << view.err;
+  const fs::path page = dir_ / "sim" / "view.html";
+  EXPECT_NE(view.out.find("35001 rows") == std::string::npos ? view.out.find("samples") : 0,
+            std::string::npos)
+      << view.out;
+  const std::string html = ReadFile(page);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  EXPECT_EQ(html.find(" src="), std::string::npos);
+  EXPECT_NE(html.find("shown every 6th row"), std::string::npos);  // 35,001 rows to <= 6000
+  const Result other =
+      Run("view " + (dir_ / "sim").string() + " --out " + (dir_ / "elsewhere.html").string());
+  ASSERT_EQ(other.exit_code, 0) << other.err;
+  EXPECT_EQ(ReadFile(dir_ / "elsewhere.html"), html);
+
+  if (!HaveChromium()) GTEST_SKIP() << "chromium is not installed (scripts/setup installs it)";
+  const auto [title, status] = ViewerDom(dir_, page, "#t=30");
+  EXPECT_TRUE(title.starts_with("rotorlab view")) << title;
+  EXPECT_EQ(status, "ready: 5834 samples");  // every 6th of 35,001 rows
+  const std::string url = "file://" + fs::absolute(page).string();
+  ASSERT_EQ(
+      Chromium(dir_, url + "#t=0", "--screenshot=" + (dir_ / "t0.png").string(), dir_ / "out0.txt"),
+      0)
+      << ReadFile(dir_ / "chromium.err");
+  ASSERT_EQ(Chromium(dir_, url + "#t=30", "--screenshot=" + (dir_ / "t30.png").string(),
+                     dir_ / "out30.txt"),
+            0)
+      << ReadFile(dir_ / "chromium.err");
+  ExpectNotBlank(dir_ / "t0.png", 1280, 800);
+  ExpectNotBlank(dir_ / "t30.png", 1280, 800);
+#if defined(ROTORLAB_HAVE_ZLIB)
+  const Png a = ReadPng(dir_ / "t0.png"), b = ReadPng(dir_ / "t30.png");
+  ASSERT_EQ(a.image.size(), b.image.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.image.size(); ++i) differ += a.image[i] != b.image[i] ? 1 : 0;
+  EXPECT_GT(differ, 2000u);  // the vehicle, the trail, the plots' cursors and the time moved
+#endif
+}
+
+TEST_F(ViewCli, BadInputIsOneLineAndWritesNothing) {
+  const Result sim = Run("simulate s7-step --set horizon_s=2 --out " + (dir_ / "sim").string());
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const std::string log = ReadFile(dir_ / "sim" / "log.csv");
+  fs::create_directories(dir_ / "truncated");
+  std::ofstream(dir_ / "truncated" / "log.csv") << log.substr(0, log.size() / 2);
+  fs::create_directories(dir_ / "ragged");
+  std::ofstream(dir_ / "ragged" / "log.csv") << log.substr(0, log.find('\n') + 1) << "0,1,2\n";
+  fs::create_directories(dir_ / "empty");
+  fs::create_directories(dir_ / "unreadable");
+  std::ofstream(dir_ / "unreadable" / "log.csv") << "t,x\n0,1\n";
+  for (const auto& [dir, needle] :
+       std::vector<std::pair<fs::path, std::string>>{{dir_ / "missing", "not a folder"},
+                                                     {dir_ / "empty", "no log.csv"},
+                                                     {dir_ / "truncated", "truncated"},
+                                                     {dir_ / "ragged", "log.csv:2: 3 fields"},
+                                                     {dir_ / "unreadable", "no column 'x_ref'"}}) {
+    const Result r = Run("view " + dir.string());
+    EXPECT_EQ(r.exit_code, 2) << dir << "\n" << r.err;
+    EXPECT_EQ(Lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "view.html")) << dir;
+  }
 }
 
 // Bad input and a missing or failing gnuplot, on small hand-written folders (no experiment).
