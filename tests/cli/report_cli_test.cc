@@ -211,7 +211,7 @@ int Chromium(const fs::path& scratch, const std::string& url, const std::string&
       "timeout 90 chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
       "--disable-component-update --disable-sync --no-first-run --hide-scrollbars "
       "--proxy-server=http://127.0.0.1:9 --host-resolver-rules=\"MAP * ~NOTFOUND\" "
-      "--virtual-time-budget=8000 --user-data-dir=" +
+      "--virtual-time-budget=4000 --user-data-dir=" +
       profile.string() + " --window-size=" + size + " " + what + " '" + url + "' > " +
       out.string() + " 2> " + (scratch / "chromium.err").string() + " </dev/null";
   const int status = std::system(cmd.c_str());
@@ -582,18 +582,25 @@ TEST_F(ViewCli, PlaysASimulatedFlightInChromium) {
   EXPECT_EQ(ReadFile(dir_ / "elsewhere.html"), html);
 
   if (!HaveChromium()) GTEST_SKIP() << "chromium is not installed (scripts/setup installs it)";
-  const auto [title, status] = ViewerDom(dir_, page, "#t=30");
-  EXPECT_TRUE(title.starts_with("rotorlab view")) << title;
-  EXPECT_EQ(status, "ready: 5834 samples");  // every 6th of 35,001 rows
+  // One Chromium per time: the DOM once loaded (the title, "ready") and the screenshot.
   const std::string url = "file://" + fs::absolute(page).string();
-  ASSERT_EQ(
-      Chromium(dir_, url + "#t=0", "--screenshot=" + (dir_ / "t0.png").string(), dir_ / "out0.txt"),
-      0)
-      << ReadFile(dir_ / "chromium.err");
-  ASSERT_EQ(Chromium(dir_, url + "#t=30", "--screenshot=" + (dir_ / "t30.png").string(),
-                     dir_ / "out30.txt"),
-            0)
-      << ReadFile(dir_ / "chromium.err");
+  for (const char* at : {"0", "30"}) {
+    const fs::path dom = dir_ / (std::string("dom") + at + ".html");
+    ASSERT_EQ(Chromium(dir_, url + "#t=" + at,
+                       "--screenshot=" + (dir_ / (std::string("t") + at + ".png")).string() +
+                           " --dump-dom",
+                       dom),
+              0)
+        << ReadFile(dir_ / "chromium.err");
+    const std::string text = ReadFile(dom);
+    std::smatch title, status;
+    std::regex_search(text, title, std::regex("<title>([^<]*)</title>"));
+    std::regex_search(text, status, std::regex("id=\"viewer-status\"[^>]*>([^<]*)<"));
+    ASSERT_EQ(title.size(), 2u) << at;
+    EXPECT_TRUE(title[1].str().starts_with("rotorlab view")) << title[1];
+    ASSERT_EQ(status.size(), 2u) << at;
+    EXPECT_EQ(status[1].str(), "ready: 5834 samples") << at;  // every 6th of 35,001 rows
+  }
   ExpectNotBlank(dir_ / "t0.png", 1280, 800);
   ExpectNotBlank(dir_ / "t30.png", 1280, 800);
 #if defined(ROTORLAB_HAVE_ZLIB)
