@@ -1344,9 +1344,11 @@ class Planner {
         ObserverKindName(ResolveEstimation(*g->params).observer.kind), g->controller,
         BinText(*g->trace),
         zero.empty() ? std::string()
-                     : fmt::format(" Channels {} are left out: their true d is zero throughout, so "
-                                   "their panels would show only the estimate's noise.",
-                                   Joined(zero)));
+                     : fmt::format(" {} {} left out: {} true d is zero throughout, so {} "
+                                   "would show only the estimate's noise.",
+                                   zero.size() == 1 ? "Channel" : "Channels", Joined(zero),
+                                   zero.size() == 1 ? "is" : "are",
+                                   zero.size() == 1 ? "its panel" : "their panels"));
     f.sources = TraceSource(*g);
     std::vector<std::string> cols = {"t"};
     for (const Channel& c : shown) {

@@ -793,15 +793,27 @@ std::vector<ReportPage> FormatReportPages(const Results& results, const FigurePl
         "<table class=\"figure-map\" id=\"figure-map\"><thead><tr><th>study</th><th>page</th>"
         "<th>figures</th></tr></thead><tbody>\n";
     for (std::size_t k = 0; k < study_names.size(); ++k) {
-      std::vector<std::size_t> mine;
+      // The study's figures, scenario by scenario (sections in plan order).
+      std::vector<std::pair<std::string, std::vector<std::size_t>>> mine;
       for (std::size_t i = 0; i < plan.figures.size(); ++i) {
-        if (StudyOfSection(plan.figures[i].section) == study_names[k]) mine.push_back(i);
+        const std::string& section = plan.figures[i].section;
+        if (StudyOfSection(section) != study_names[k]) continue;
+        if (mine.empty() || mine.back().first != section)
+          mine.emplace_back(section, std::vector<std::size_t>{});
+        mine.back().second.push_back(i);
+      }
+      std::string links;
+      for (const auto& [section, figures] : mine) {
+        const std::string where = section.substr(section.find('/') + 1);
+        links += fmt::format("{}{}{}", links.empty() ? "" : "<br>",
+                             mine.size() > 1 ? fmt::format("<b>{}</b>: ", EscapeHtml(where)) : "",
+                             FigureLinks(plan, figures, false));
       }
       page += fmt::format(
           "<tr><td><a href=\"#study-{0}\">{1}</a></td><td><a href=\"{2}\">{2}</a></td><td>{3}</td>"
           "</tr>\n",
           Slug(study_names[k]), EscapeHtml(study_names[k]), StudyPageFile(study_names[k]),
-          mine.empty() ? std::string("—") : FigureLinks(plan, mine, false));
+          links.empty() ? std::string("—") : links);
     }
     page += "</tbody></table>\n";
   }

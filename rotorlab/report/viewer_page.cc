@@ -227,8 +227,11 @@ constexpr std::string_view kScript = R"js(
     ['x', 'y', 'z'].forEach(function (c) {
       var lines = [{t: scene.runs[0].t, v: scene.runs[0].series[S['d_' + c]], colour: '#000000',
                     width: 1.6}];
+      // Only the runs with an observer: without one d̂ is 0 throughout.
       scene.runs.forEach(function (r) {
-        lines.push({t: r.t, v: r.series[S['dhat_' + c]], colour: r.colour});
+        var v = r.series[S['dhat_' + c]];
+        if (v.some(function (x) { return x !== null && x !== 0; }))
+          lines.push({t: r.t, v: v, colour: r.colour});
       });
       specs.push({title: 'd_' + c + ' (black) and estimate d̂_' + c + ' [m/s²]', lines: lines});
     });
