@@ -1548,7 +1548,7 @@ class Planner {
                                                 fmt::format("{}_max", signals[s])};
         const auto e =
             window ? Extent(*g.window, window_rows, ext) : Extent(*g.trace, fit_rows, ext);
-        ticks[column][s] = MakeTicks(PaddedRange(e.value_or(std::pair{0.0, 1.0})), 3);
+        ticks[column][s] = MakeTicks(PaddedRange(e.value_or(std::pair{0.0, 1.0})), 4);
         widest = std::max(widest, ticks[column][s].label_px);
       }
     }

@@ -137,10 +137,11 @@ TableFile Format(const std::string& study, const std::string& study_title,
   head.emplace_back("controller");
   head.emplace_back("runs");
   for (const std::string& m : metrics) {
+    // The short name of the figures' axes (RMSE, SSE, chattering, ...): a column header.
     const MetricText words = DescribeMetric(m);
     const std::string unit = TexUnit(UnitOf(rows, m));
-    head.push_back(unit.empty() ? TexEscape(words.title)
-                                : fmt::format("{} ({})", TexEscape(words.title), unit));
+    head.push_back(unit.empty() ? TexEscape(words.axis)
+                                : fmt::format("{} ({})", TexEscape(words.axis), unit));
   }
   for (std::size_t i = 0; i < head.size(); ++i) x += (i ? " & " : "") + head[i];
   x += " \\\\\n\\midrule\n";

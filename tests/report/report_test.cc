@@ -16,9 +16,11 @@
 #include "rotorlab/control/sliding_mode_params.h"
 #include "rotorlab/core/sim_log.h"
 #include "rotorlab/io/trace_writer.h"
+#include "rotorlab/report/figure_rules.h"
 #include "rotorlab/report/figures.h"
 #include "rotorlab/report/html.h"
 #include "rotorlab/report/results.h"
+#include "rotorlab/report/tables.h"
 
 namespace rotorlab::report {
 namespace {
@@ -392,6 +394,122 @@ TEST(PlanFigures, ManyControllersShowTheErrorNormOnly) {
   EXPECT_EQ(Find(plan, "s1.st.position"), nullptr);
   EXPECT_EQ(Find(plan, "s1.a.inputs"), nullptr);
   EXPECT_NE(Find(plan, "s1.st.metrics"), nullptr);
+}
+
+// A sweep: two axes of two values each; every point's groups carry their own statistics.
+Results MakeSweep() {
+  Results r = MakeResults({{"a"}, {"b"}});
+  json points = json::array();
+  int p = 0;
+  for (const char* u : {"0.2", "0.4"}) {
+    for (const char* v : {"4", "8"}) {
+      json groups = json::array();
+      for (const char* c : {"a", "b"}) {
+        const double mean = 0.1 * (p + 1) + (c[0] == 'b' ? 0.05 : 0.0);
+        groups.push_back({{"scenario", "s1"},
+                          {"controller", c},
+                          {"runs", 2},
+                          {"failures", 0},
+                          {"metrics",
+                           {{"rmse_pos_m",
+                             {{"unit", "m"},
+                              {"n", 2},
+                              {"mean", mean},
+                              {"sd", 0.01},
+                              {"ci95", {mean - 0.02, mean + 0.02}}}}}}});
+      }
+      points.push_back({{"grid_point", p++}, {"values", {u, v}}, {"groups", groups}});
+    }
+  }
+  r.summary["grid"] = {
+      {"axes",
+       {{{"key", "disturbances.0.sigma_mps2"}, {"values", {"0.2", "0.4"}}},
+        {{"key", "estimation.observer.position_bandwidth_radps"}, {"values", {"4", "8"}}}}},
+      {"points", points}};
+  return r;
+}
+
+TEST(PlanFigures, SweepsDrawEachMetricAgainstEachAxisAndAHeatMap) {
+  const FigurePlan plan = PlanFigures(MakeSweep());
+  EXPECT_EQ(Find(plan, "s1.st.metrics"), nullptr);  // no bars pooled over the grid points
+  const Figure* f = Find(plan, "sweep.disturbances.0.sigma_mps2.rmse_pos_m");
+  ASSERT_NE(f, nullptr);
+  EXPECT_NE(Find(plan, "sweep.estimation.observer.position_bandwidth_radps.chattering_pct"),
+            nullptr);
+  EXPECT_NE(Find(plan,
+                 "sweep.heatmap.disturbances.0.sigma_mps2.estimation.observer.position_bandwidth_"
+                 "radps.rmse_pos_m"),
+            nullptr);
+  // The title counts the points, controllers, seeds and runs.
+  EXPECT_NE(f->title.find("4 grid points × 2 controllers × 2 seeds = 16 runs"), std::string::npos)
+      << f->title;
+  // One panel per value of the other axis; each block one controller's line, its points the
+  // grid points' means, with the band (the runs differ).
+  const std::vector<DataBlock> blocks = Blocks(f->data);
+  ASSERT_EQ(blocks.size(), 4u);  // 2 panels x 2 controllers
+  EXPECT_EQ(blocks[0].rows.size(), 2u);
+  EXPECT_EQ(blocks[0].rows[0].at(1), "0.2");
+  EXPECT_DOUBLE_EQ(std::stod(blocks[0].rows[0].at(2)), 0.1);  // point 0, controller a
+  EXPECT_DOUBLE_EQ(std::stod(blocks[0].rows[1].at(2)), 0.3);  // point 2: sigma 0.4, bw 4
+  EXPECT_NE(f->body.find("filledcurves"), std::string::npos);
+  bool noted = false;
+  for (const std::string& n : plan.notes) noted = noted || n.find("pooled") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
+TEST(FigureRules, UnitsWordsRangesAndCoincidence) {
+  EXPECT_EQ(PrettyUnit("m^2*s"), "m²·s");
+  EXPECT_EQ(PrettyUnit("rad/s^2"), "rad/s²");
+  EXPECT_EQ(PrettyUnit("N*m/s"), "N·m/s");
+  EXPECT_EQ(PrettyUnit("1"), "");
+  EXPECT_EQ(AxisLabel("ISE", "m^2*s"), "ISE [m²·s]");
+  EXPECT_EQ(DescribeMetric("ise_pos_after_disturbance").axis, "ISE");
+  EXPECT_EQ(DescribeMetric("tv_U1").title, "Tv U1");  // spelt out, never the identifier
+  const auto r = PaddedRange({-0.0025, 0.0025}, kMinPositionSpanM);
+  EXPECT_NEAR(r.second - r.first, kMinPositionSpanM, 1e-12);
+  EXPECT_DOUBLE_EQ(BarTop(9.0), 10.0);
+  EXPECT_GT(BarTop(0.25), 0.25 * 1.05);
+  const std::vector<double> a = {0.0, 0.5, 1.0}, b = {0.0, 0.501, 1.0}, c = {0.0, 0.6, 1.0};
+  EXPECT_TRUE(Coincide(a, b, 1.0));
+  EXPECT_FALSE(Coincide(a, c, 1.0));
+  EXPECT_FALSE(IntervalIfRunsDiffer(0.0, 1.0, 1.0).any());
+  EXPECT_FALSE(IntervalIfRunsDiffer(0.0, 0.9, 1.1).any());  // sd 0: identical runs
+  EXPECT_TRUE(IntervalIfRunsDiffer(0.1, 0.9, 1.1).any());
+  EXPECT_GT(TextWidthPx("0.0025", 13.5), TextWidthPx("0.1", 13.5));
+}
+
+// A coinciding pair is drawn wide under thin, and both legends show.
+TEST(PlanFigures, CoincidingRunsStayVisible) {
+  Results results = MakeResults({{"a"}, {"b"}});
+  results.groups[1].trace = results.groups[0].trace;  // b flew exactly as a
+  const FigurePlan plan = PlanFigures(results);
+  const Figure* f = Find(plan, "s1.st.position");
+  ASSERT_NE(f, nullptr);
+  EXPECT_NE(f->body.find("lw 5 title \"a\""), std::string::npos);
+  EXPECT_NE(f->body.find("title \"b (on a)\""), std::string::npos);
+  EXPECT_NE(f->caption.find("a and b coincide"), std::string::npos) << f->caption;
+}
+
+TEST(ReportTables, BooktabsWithHalfWidthsAndUnits) {
+  EXPECT_EQ(RoundWithInterval(0.14547, 0.02207),
+            (std::pair<std::string, std::string>{"0.145", "0.022"}));
+  EXPECT_EQ(RoundWithInterval(7.2722, 0.1342),
+            (std::pair<std::string, std::string>{"7.27", "0.13"}));
+  EXPECT_EQ(RoundWithInterval(3.14159, std::nullopt).first, "3.14");
+  const std::vector<TableFile> tables = FormatTables(MakeResults({{"a"}, {"b_c"}}));
+  ASSERT_EQ(tables.size(), 1u);
+  EXPECT_EQ(tables[0].stem, "st.s1");
+  const std::string& tex = tables[0].tex;
+  for (const char* part : {"\\toprule", "\\midrule", "\\bottomrule", "\\texttt{b\\_c}", "RMSE (m)",
+                           "$0.100 \\pm 0.050$"}) {
+    EXPECT_NE(tex.find(part), std::string::npos) << part << "\n" << tex;
+  }
+  EXPECT_NE(tables[0].csv.find("rmse_pos_m mean [m],rmse_pos_m ci95 half-width [m]"),
+            std::string::npos);
+  // A sweep's rows are its grid points x controllers.
+  const std::vector<TableFile> sweep = FormatTables(MakeSweep());
+  ASSERT_EQ(sweep.size(), 1u);
+  EXPECT_EQ(std::count(sweep[0].csv.begin(), sweep[0].csv.end(), '\n'), 1 + 4 * 2);
 }
 
 // ---------------------------------------------------------------- Markdown, SVG, page
