@@ -2008,9 +2008,11 @@ std::string FigureScript(const Figure& figure) {
       "# {}\n# Data: {}.dat, from {}.\n# Drawn by `rotorlab report`; run `gnuplot {}.gp` in this "
       "folder to draw it again.\nreset session\n",
       figure.title, figure.id, figure.sources, figure.id);
-  // One layout for three terminals: the text is the same share of the canvas in each (pngcairo's
-  // 11 pt, the SVG's 14 user units of its view box, the PDF's 10 pt on a canvas of the figure's
-  // pixels at 96 per inch), so the margins made for it hold in every one.
+  // One layout for three terminals: the text is the same share of the canvas in each, so the
+  // margins made for it hold in every one — pngcairo's 11 pt, the SVG's 14 user units of its view
+  // box, and on the PDF's canvas of the figure's pixels at 96 per inch 15.5 pt (pdfcairo's text
+  // comes out at about 0.65 of pngcairo's for the same size and canvas; measured by rendering
+  // both). Scaled to a 6.5-in text width, the PDF's text is 8 pt.
   s += fmt::format(
       "set terminal pngcairo size {},{} enhanced font \"DejaVu Sans,11\" background rgb "
       "\"white\"\nset output \"{}.png\"\ntitle_font = \",13\"\n",
@@ -2024,8 +2026,8 @@ std::string FigureScript(const Figure& figure) {
   s += figure.body;
   s += "unset output\n";
   s += fmt::format(
-      "set terminal pdfcairo size {}in,{}in enhanced font \"DejaVu Sans,10\" linewidth 0.75 "
-      "background rgb \"white\"\nset output \"{}.pdf\"\ntitle_font = \",11.8\"\n",
+      "set terminal pdfcairo size {}in,{}in enhanced font \"DejaVu Sans,15.5\" linewidth 1.2 "
+      "background rgb \"white\"\nset output \"{}.pdf\"\ntitle_font = \",18.3\"\n",
       Num(figure.width_px / 96.0), Num(figure.height_px / 96.0), figure.id);
   s += figure.body;
   s += "unset output\n";
