@@ -253,7 +253,8 @@ tbody tr:nth-child(even) td { background: #fafafc; }
 td.pass { color: #176a2c; font-weight: 600; }
 td.fail { color: #a8231f; font-weight: 600; }
 td.na { color: var(--muted); }
-figure.fig { margin: 1.2em 0 1.8em; padding: 0; }
+figure.fig { margin: 1.2em 0 1.8em; padding: 0; content-visibility: auto;
+  contain-intrinsic-size: auto 1000px; }
 figure.fig svg { display: block; width: 100%; height: auto; border: 1px solid #ececf0; }
 figcaption { font-size: 0.88rem; color: var(--muted); margin-top: 0.4em; max-width: 110ch; }
 figcaption b { color: var(--ink); }
@@ -278,6 +279,7 @@ table.figure-map td:last-child { font-size: 0.85rem; line-height: 1.6; }
   nav#contents { break-after: page; }
   h2, h3 { break-after: avoid; }
   figure.fig, table, details { break-inside: avoid; }
+  figure.fig { content-visibility: visible; }
   figure.fig svg { border: 0; }
   a { color: inherit; text-decoration: none; }
 }
