@@ -1,5 +1,5 @@
 # The two commands a new user needs: `make run` and `make test`. Everything else is a convenience.
-.PHONY: all setup configure build run test test-asan bench format clean
+.PHONY: all setup configure build run test test-asan bench install format clean
 
 JOBS ?= $(shell nproc)
 BUILD_DIR := build
@@ -37,6 +37,12 @@ test-asan: setup
 	@cmake --preset asan-ubsan >/dev/null
 	@cmake --build build-asan -j $(JOBS) --target rotorlab_unit_tests
 	@ctest --preset asan-ubsan -j $(JOBS)
+
+# Installs the library, headers, CLI, shipped scenarios, CMake package and pkg-config file under
+# PREFIX (README "Install"): `make install PREFIX=$HOME/.local`.
+PREFIX ?= /usr/local
+install: build
+	@cmake --install $(BUILD_DIR) --prefix $(PREFIX)
 
 format:
 	@clang-format -i $$(git ls-files '*.h' '*.cc')

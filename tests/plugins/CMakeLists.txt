@@ -15,3 +15,11 @@ endforeach()
 # Compiled against a version header that says 0.0.1: "built against another rotorlab version".
 target_include_directories(rotorlab_test_plugin_old_version BEFORE PRIVATE
                            ${CMAKE_CURRENT_SOURCE_DIR}/fake_version)
+
+# The step with a dlopen'd plugin's kinds allocates nothing: a program linked against the shared
+# library (as the CLI is), so the plugin registers into the same registries.
+rotorlab_add_test(test_plugin_no_alloc SOURCES plugin_no_alloc_test.cc
+                  LIBS rotorlab::rotorlab rotorlab_test_allocation_counter LABELS integration)
+target_compile_definitions(test_plugin_no_alloc PRIVATE
+                           ROTORLAB_TEST_PLUGINS="${CMAKE_BINARY_DIR}/tests/plugins")
+add_dependencies(test_plugin_no_alloc rotorlab_test_plugin)
