@@ -16,6 +16,7 @@
 #include "rotorlab/experiment/run_scoring.h"
 #include "rotorlab/metrics/metric_options.h"
 #include "rotorlab/report/figure_rules.h"
+#include "rotorlab/report/slug.h"
 
 namespace rotorlab::report {
 namespace {
@@ -31,13 +32,7 @@ constexpr double kFitAfterTakeOffS = 3.0;
 
 // A label as a file name and HTML id part.
 std::string Slug(std::string_view label) {
-  std::string out(label);
-  for (char& c : out) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '-' || c == '_';
-    if (!ok) c = '_';
-  }
-  return out;
+  return SlugOf(label, /*keep_dots=*/false);
 }
 
 // A gnuplot double-quoted string (noenhanced text, so only the quote and the backslash need care;
@@ -1638,15 +1633,7 @@ class Planner {
   bool IsSweep() const { return !SweepAxes().empty() && SweepPoints() >= 2; }
 
   // A grid key as part of a file name: dots kept (figures/sweep.<grid key>.<metric>.png).
-  static std::string KeySlug(std::string_view key) {
-    std::string out(key);
-    for (char& c : out) {
-      const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                      c == '-' || c == '_' || c == '.';
-      if (!ok) c = '_';
-    }
-    return out;
-  }
+  static std::string KeySlug(std::string_view key) { return SlugOf(key, /*keep_dots=*/true); }
 
   // The statistics of `metric` for a grid point's group (nullopt mean: undefined or absent).
   struct PointStat {

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "rotorlab/control/controller_registry.h"
+#include "rotorlab/report/slug.h"
 
 namespace rotorlab::report {
 namespace {
@@ -167,13 +168,7 @@ std::vector<std::string> CodeSpans(std::string_view text) {
 }
 
 std::string Slug(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '-' || c == '_' || c == '.';
-    out += ok ? c : '_';
-  }
-  return out;
+  return SlugOf(text, /*keep_dots=*/true);
 }
 
 std::string CellClass(std::string_view text) {

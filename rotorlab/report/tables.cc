@@ -8,6 +8,7 @@
 
 #include "rotorlab/experiment/run_scoring.h"
 #include "rotorlab/report/figure_rules.h"
+#include "rotorlab/report/slug.h"
 
 namespace rotorlab::report {
 namespace {
@@ -15,13 +16,7 @@ namespace {
 using nlohmann::json;
 
 std::string Slug(std::string_view label) {
-  std::string out(label);
-  for (char& c : out) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '-' || c == '_';
-    if (!ok) c = '_';
-  }
-  return out;
+  return SlugOf(label, /*keep_dots=*/false);
 }
 
 std::string TexEscape(std::string_view text) {
