@@ -16,9 +16,11 @@
 #include "rotorlab/control/sliding_mode_params.h"
 #include "rotorlab/core/sim_log.h"
 #include "rotorlab/io/trace_writer.h"
+#include "rotorlab/report/figure_rules.h"
 #include "rotorlab/report/figures.h"
 #include "rotorlab/report/html.h"
 #include "rotorlab/report/results.h"
+#include "rotorlab/report/tables.h"
 
 namespace rotorlab::report {
 namespace {
@@ -42,7 +44,7 @@ SimLog MakeLog(double seconds, double k) {
     log.Set(LogColumn::kXRef, std::sin(0.5 * t));
     log.Set(LogColumn::kYRef, std::cos(0.5 * t));
     log.Set(LogColumn::kZRef, 0.1 * t + 0.02 * k);
-    log.Set(LogColumn::kZHat, 0.1 * t + 0.001);
+    log.Set(LogColumn::kZHat, 0.1 * t + 0.02 * std::sin(3.0 * t));
     log.Set(LogColumn::kGpsZ, 0.1 * std::floor(10.0 * t) / 10.0);
     log.Set(LogColumn::kDx, t > 2.0 ? 0.5 : 0.0);
     log.Set(LogColumn::kDhatX, t > 2.2 ? 0.45 : 0.0);
@@ -281,7 +283,7 @@ TEST(PlanFigures, AllZeroBarsSayZero) {
   const Figure* bars = Find(plan, "s1.st.metrics");
   ASSERT_NE(bars, nullptr);
   const std::string& body = bars->body;
-  const std::size_t panel = body.find("set title \"chattering_pct");
+  const std::size_t panel = body.find("set title \"Chattering");
   ASSERT_NE(panel, std::string::npos);
   const std::size_t next = body.find("plot ", panel);
   const std::string before_plot = body.substr(0, next);
@@ -291,27 +293,64 @@ TEST(PlanFigures, AllZeroBarsSayZero) {
   EXPECT_NE(setup.find("set label 10 \"0\" at 0,"), std::string::npos) << setup;
   EXPECT_NE(setup.find("set label 11 \"0\" at 1,"), std::string::npos) << setup;
   EXPECT_NE(setup.find("set yrange [0:1]"), std::string::npos) << setup;
-  // The panels with numbers keep their automatic range.
-  EXPECT_NE(body.find("set yrange [0:*]"), std::string::npos);
+  // A panel with numbers gets room above its tallest whisker: rmse_pos_m's interval ends at
+  // 0.25, so the axis ends at the next step, 0.3.
+  EXPECT_NE(body.find("set yrange [0:0.3]"), std::string::npos) << body;
+}
+
+// Whiskers only where the runs differ: chattering_pct has no interval (ci95 null), rmse_pos_m
+// has one; a metric whose runs are identical (sd 0) gets none either, and the title says so.
+TEST(PlanFigures, IntervalsOnlyWhereRunsDiffer) {
+  Results results = MakeResults({{"a"}, {"b"}});
+  const auto whiskers = [](const Figure& f) {
+    int n = 0;
+    for (std::size_t i = f.body.find("with vectors"); i != std::string::npos;
+         i = f.body.find("with vectors", i + 1)) {
+      ++n;
+    }
+    return n;
+  };
+  {
+    const FigurePlan plan = PlanFigures(results);
+    const Figure* bars = Find(plan, "s1.st.metrics");
+    ASSERT_NE(bars, nullptr);
+    EXPECT_EQ(whiskers(*bars), 1);  // rmse_pos_m only
+    EXPECT_NE(bars->title.find("95 % CI where the runs differ"), std::string::npos) << bars->title;
+  }
+  for (json& g : results.summary["groups"]) {
+    json& m = g["metrics"]["rmse_pos_m"];
+    m["sd"] = 0.0;
+  }
+  const FigurePlan plan = PlanFigures(results);
+  const Figure* bars = Find(plan, "s1.st.metrics");
+  ASSERT_NE(bars, nullptr);
+  EXPECT_EQ(whiskers(*bars), 0);
+  EXPECT_NE(bars->title.find("identical runs"), std::string::npos) << bars->title;
 }
 
 // gnuplot 5.4 carries the multiplot fill order from one script to the next even over
 // `reset session`, and the report draws many scripts in one gnuplot: each layout must say its own.
-TEST(PlanFigures, EveryMultiplotStatesItsFillOrder) {
+// gnuplot 5.4 carries a multiplot's fill order over `reset session`; the figures place every
+// panel at explicit margins instead of relying on a layout's order, and every panel stays on the
+// canvas.
+TEST(PlanFigures, EveryPanelSitsAtExplicitMarginsOnTheCanvas) {
   const FigurePlan plan = PlanFigures(MakeResults({{"a"}, {"b"}}));
-  int layouts = 0;
+  int panels = 0;
   for (const Figure& f : plan.figures) {
     std::istringstream body(FigureScript(f));
     for (std::string line; std::getline(body, line);) {
-      if (line.find("set multiplot layout") == std::string::npos) continue;
-      ++layouts;
-      EXPECT_TRUE(line.find(" rowsfirst ") != std::string::npos ||
-                  line.find(" columnsfirst ") != std::string::npos)
-          << f.id << ": " << line;
-      EXPECT_NE(line.find(" downwards "), std::string::npos) << f.id << ": " << line;
+      EXPECT_EQ(line.find("set multiplot layout"), std::string::npos) << f.id << ": " << line;
+      for (const char* side : {"set lmargin at screen ", "set rmargin at screen ",
+                               "set bmargin at screen ", "set tmargin at screen "}) {
+        if (!line.starts_with(side)) continue;
+        ++panels;
+        const double at = std::stod(line.substr(std::string(side).size()));
+        EXPECT_GT(at, 0.0) << f.id << ": " << line;
+        EXPECT_LT(at, 1.0) << f.id << ": " << line;
+      }
     }
   }
-  EXPECT_GE(layouts, 4);
+  EXPECT_GE(panels, 40);
 }
 
 TEST(PlanFigures, EveryControllerKeepsItsColour) {
@@ -357,6 +396,122 @@ TEST(PlanFigures, ManyControllersShowTheErrorNormOnly) {
   EXPECT_NE(Find(plan, "s1.st.metrics"), nullptr);
 }
 
+// A sweep: two axes of two values each; every point's groups carry their own statistics.
+Results MakeSweep() {
+  Results r = MakeResults({{"a"}, {"b"}});
+  json points = json::array();
+  int p = 0;
+  for (const char* u : {"0.2", "0.4"}) {
+    for (const char* v : {"4", "8"}) {
+      json groups = json::array();
+      for (const char* c : {"a", "b"}) {
+        const double mean = 0.1 * (p + 1) + (c[0] == 'b' ? 0.05 : 0.0);
+        groups.push_back({{"scenario", "s1"},
+                          {"controller", c},
+                          {"runs", 2},
+                          {"failures", 0},
+                          {"metrics",
+                           {{"rmse_pos_m",
+                             {{"unit", "m"},
+                              {"n", 2},
+                              {"mean", mean},
+                              {"sd", 0.01},
+                              {"ci95", {mean - 0.02, mean + 0.02}}}}}}});
+      }
+      points.push_back({{"grid_point", p++}, {"values", {u, v}}, {"groups", groups}});
+    }
+  }
+  r.summary["grid"] = {
+      {"axes",
+       {{{"key", "disturbances.0.sigma_mps2"}, {"values", {"0.2", "0.4"}}},
+        {{"key", "estimation.observer.position_bandwidth_radps"}, {"values", {"4", "8"}}}}},
+      {"points", points}};
+  return r;
+}
+
+TEST(PlanFigures, SweepsDrawEachMetricAgainstEachAxisAndAHeatMap) {
+  const FigurePlan plan = PlanFigures(MakeSweep());
+  EXPECT_EQ(Find(plan, "s1.st.metrics"), nullptr);  // no bars pooled over the grid points
+  const Figure* f = Find(plan, "sweep.disturbances.0.sigma_mps2.rmse_pos_m");
+  ASSERT_NE(f, nullptr);
+  EXPECT_NE(Find(plan, "sweep.estimation.observer.position_bandwidth_radps.chattering_pct"),
+            nullptr);
+  EXPECT_NE(Find(plan,
+                 "sweep.heatmap.disturbances.0.sigma_mps2.estimation.observer.position_bandwidth_"
+                 "radps.rmse_pos_m"),
+            nullptr);
+  // The title counts the points, controllers, seeds and runs.
+  EXPECT_NE(f->title.find("4 grid points × 2 controllers × 2 seeds = 16 runs"), std::string::npos)
+      << f->title;
+  // One panel per value of the other axis; each block one controller's line, its points the
+  // grid points' means, with the band (the runs differ).
+  const std::vector<DataBlock> blocks = Blocks(f->data);
+  ASSERT_EQ(blocks.size(), 4u);  // 2 panels x 2 controllers
+  EXPECT_EQ(blocks[0].rows.size(), 2u);
+  EXPECT_EQ(blocks[0].rows[0].at(1), "0.2");
+  EXPECT_DOUBLE_EQ(std::stod(blocks[0].rows[0].at(2)), 0.1);  // point 0, controller a
+  EXPECT_DOUBLE_EQ(std::stod(blocks[0].rows[1].at(2)), 0.3);  // point 2: sigma 0.4, bw 4
+  EXPECT_NE(f->body.find("filledcurves"), std::string::npos);
+  bool noted = false;
+  for (const std::string& n : plan.notes) noted = noted || n.find("pooled") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
+TEST(FigureRules, UnitsWordsRangesAndCoincidence) {
+  EXPECT_EQ(PrettyUnit("m^2*s"), "m²·s");
+  EXPECT_EQ(PrettyUnit("rad/s^2"), "rad/s²");
+  EXPECT_EQ(PrettyUnit("N*m/s"), "N·m/s");
+  EXPECT_EQ(PrettyUnit("1"), "");
+  EXPECT_EQ(AxisLabel("ISE", "m^2*s"), "ISE [m²·s]");
+  EXPECT_EQ(DescribeMetric("ise_pos_after_disturbance").axis, "ISE");
+  EXPECT_EQ(DescribeMetric("tv_U1").title, "Tv U1");  // spelt out, never the identifier
+  const auto r = PaddedRange({-0.0025, 0.0025}, kMinPositionSpanM);
+  EXPECT_NEAR(r.second - r.first, kMinPositionSpanM, 1e-12);
+  EXPECT_DOUBLE_EQ(BarTop(9.0), 10.0);
+  EXPECT_GT(BarTop(0.25), 0.25 * 1.05);
+  const std::vector<double> a = {0.0, 0.5, 1.0}, b = {0.0, 0.501, 1.0}, c = {0.0, 0.6, 1.0};
+  EXPECT_TRUE(Coincide(a, b, 1.0));
+  EXPECT_FALSE(Coincide(a, c, 1.0));
+  EXPECT_FALSE(IntervalIfRunsDiffer(0.0, 1.0, 1.0).any());
+  EXPECT_FALSE(IntervalIfRunsDiffer(0.0, 0.9, 1.1).any());  // sd 0: identical runs
+  EXPECT_TRUE(IntervalIfRunsDiffer(0.1, 0.9, 1.1).any());
+  EXPECT_GT(TextWidthPx("0.0025", 13.5), TextWidthPx("0.1", 13.5));
+}
+
+// A coinciding pair is drawn wide under thin, and both legends show.
+TEST(PlanFigures, CoincidingRunsStayVisible) {
+  Results results = MakeResults({{"a"}, {"b"}});
+  results.groups[1].trace = results.groups[0].trace;  // b flew exactly as a
+  const FigurePlan plan = PlanFigures(results);
+  const Figure* f = Find(plan, "s1.st.position");
+  ASSERT_NE(f, nullptr);
+  EXPECT_NE(f->body.find("lw 5 title \"a\""), std::string::npos);
+  EXPECT_NE(f->body.find("title \"b (on a)\""), std::string::npos);
+  EXPECT_NE(f->caption.find("a and b coincide"), std::string::npos) << f->caption;
+}
+
+TEST(ReportTables, BooktabsWithHalfWidthsAndUnits) {
+  EXPECT_EQ(RoundWithInterval(0.14547, 0.02207),
+            (std::pair<std::string, std::string>{"0.145", "0.022"}));
+  EXPECT_EQ(RoundWithInterval(7.2722, 0.1342),
+            (std::pair<std::string, std::string>{"7.27", "0.13"}));
+  EXPECT_EQ(RoundWithInterval(3.14159, std::nullopt).first, "3.14");
+  const std::vector<TableFile> tables = FormatTables(MakeResults({{"a"}, {"b_c"}}));
+  ASSERT_EQ(tables.size(), 1u);
+  EXPECT_EQ(tables[0].stem, "st.s1");
+  const std::string& tex = tables[0].tex;
+  for (const char* part : {"\\toprule", "\\midrule", "\\bottomrule", "\\texttt{b\\_c}", "RMSE (m)",
+                           "$0.100 \\pm 0.050$"}) {
+    EXPECT_NE(tex.find(part), std::string::npos) << part << "\n" << tex;
+  }
+  EXPECT_NE(tables[0].csv.find("rmse_pos_m mean [m],rmse_pos_m ci95 half-width [m]"),
+            std::string::npos);
+  // A sweep's rows are its grid points x controllers.
+  const std::vector<TableFile> sweep = FormatTables(MakeSweep());
+  ASSERT_EQ(sweep.size(), 1u);
+  EXPECT_EQ(std::count(sweep[0].csv.begin(), sweep[0].csv.end(), '\n'), 1 + 4 * 2);
+}
+
 // ---------------------------------------------------------------- Markdown, SVG, page
 
 TEST(ReportHtml, MarkdownTablesCodeAndLists) {
@@ -389,34 +544,101 @@ TEST(ReportHtml, InlineSvgPrefixesIdsAndReferences) {
   EXPECT_NE(out.find("<title>A &amp; B</title>"), std::string::npos) << out;
 }
 
-TEST(ReportHtml, PageHoldsEveryTableAndFigureAndFetchesNothing) {
+// Every id="..." of a page, each once.
+void ExpectUniqueIds(const std::string& html, const std::string& page) {
+  std::map<std::string, int> ids;
+  for (std::size_t i = html.find(" id=\""); i != std::string::npos;
+       i = html.find(" id=\"", i + 1)) {
+    const std::size_t a = i + 5;
+    ++ids[html.substr(a, html.find('"', a) - a)];
+  }
+  for (const auto& [id, n] : ids) EXPECT_EQ(n, 1) << page << ": id " << id;
+}
+
+void ExpectSelfContained(const std::string& html, const std::string& page) {
+  EXPECT_EQ(html.find("<script"), std::string::npos) << page;
+  EXPECT_EQ(html.find("<link"), std::string::npos) << page;
+  EXPECT_EQ(html.find("src="), std::string::npos) << page;
+  EXPECT_EQ(html.find("url(http"), std::string::npos) << page;
+  EXPECT_EQ(html.find("@import"), std::string::npos) << page;
+  EXPECT_EQ(html.find("http://"), std::string::npos) << page;
+  EXPECT_EQ(html.find("https://"), std::string::npos) << page;
+}
+
+TEST(ReportHtml, PagesHoldEveryTableAndFigureAndFetchNothing) {
   const Results results = MakeResults({{"a"}, {"b"}});
   const FigurePlan plan = PlanFigures(results);
   std::vector<std::string> svgs;
   for (std::size_t i = 0; i < plan.figures.size(); ++i) {
-    svgs.push_back(fmt::format("<svg viewBox=\"0 0 1 1\"><title>f{}</title></svg>", i));
+    // gnuplot's own ids repeat within a file and across files.
+    svgs.push_back(
+        InlineSvg("<svg viewBox=\"0 0 1 1\"><title>Gnuplot</title><g "
+                  "id=\"gnuplot_plot_1a\"></g><g id=\"gnuplot_plot_1a\"></g></svg>",
+                  fmt::format("f{}-", i), plan.figures[i].id));
   }
-  const std::string html = FormatReportHtml(results, plan, svgs);
+  const std::vector<ReportPage> pages = FormatReportPages(results, plan, svgs, {"view.html"});
+  ASSERT_EQ(pages.size(), 2u);
+  EXPECT_EQ(pages[0].file, "report.html");
+  EXPECT_EQ(pages[1].file, "report-st.html");
+  const std::string& html = pages[0].html;
+  const std::string& study = pages[1].html;
   for (const char* id :
        {"id=\"table6-st-s1\"", "id=\"table2-st-s1\"", "id=\"stats-s1.a\"", "id=\"study-st\"",
         "id=\"study-st-s1\"", "id=\"parameters\"", "id=\"manifest\"", "id=\"manifest-table\"",
-        "id=\"figures\"", "id=\"appendix\"", "id=\"controller-colours\""}) {
+        "id=\"figures\"", "id=\"appendix\"", "id=\"controller-colours\"", "id=\"intro-st\"",
+        "id=\"figure-map\""}) {
     EXPECT_NE(html.find(id), std::string::npos) << id;
   }
-  for (const Figure& f : plan.figures) {
-    const std::size_t at = html.find(fmt::format("<figure class=\"fig\" id=\"fig-{}\">", f.id));
-    ASSERT_NE(at, std::string::npos) << f.id;
-    // Its figure sits inside the scenario's section, before the appendix.
-    EXPECT_GT(at, html.find("id=\"study-st-s1\""));
-    EXPECT_LT(at, html.find("id=\"appendix\""));
+  // The study page: its tables, its introduction and every figure inline, inside its scenario.
+  for (const char* id : {"id=\"table6-st-s1\"", "id=\"table2-st-s1\"", "id=\"study-st-s1\"",
+                         "id=\"intro-st\"", "id=\"contents\""}) {
+    EXPECT_NE(study.find(id), std::string::npos) << id;
   }
-  EXPECT_EQ(html.find("<script"), std::string::npos);
-  EXPECT_EQ(html.find("<link"), std::string::npos);
-  EXPECT_EQ(html.find("src="), std::string::npos);
-  EXPECT_EQ(html.find("url(http"), std::string::npos);
-  EXPECT_EQ(html.find("@import"), std::string::npos);
+  for (const Figure& f : plan.figures) {
+    const std::size_t at = study.find(fmt::format("<figure class=\"fig\" id=\"fig-{}\">", f.id));
+    ASSERT_NE(at, std::string::npos) << f.id;
+    EXPECT_GT(at, study.find("id=\"study-st-s1\"")) << f.id;
+    EXPECT_LT(at, study.find("<svg", at)) << f.id;
+    // One click from report.html's contents, one from the study page's.
+    const std::string link = fmt::format("href=\"report-st.html#fig-{}\"", f.id);
+    EXPECT_LT(html.find(link), html.find("</nav>")) << f.id;
+    EXPECT_LT(study.find(fmt::format("href=\"#fig-{}\"", f.id)), study.find("</nav>")) << f.id;
+    EXPECT_EQ(html.find(fmt::format("<figure class=\"fig\" id=\"fig-{}\">", f.id)),
+              std::string::npos);
+  }
+  // The scenario links its viewer; every section links back to the contents.
+  EXPECT_NE(html.find("href=\"view.html#scenario=s1\""), std::string::npos);
+  EXPECT_NE(study.find("href=\"view.html#scenario=s1\""), std::string::npos);
+  for (const auto& [page, text] : {std::pair{"report.html", html}, std::pair{"study", study}}) {
+    ExpectUniqueIds(text, page);
+    ExpectSelfContained(text, page);
+    std::size_t sections = 0, backs = 0;
+    for (std::size_t i = text.find("</section>"); i != std::string::npos;
+         i = text.find("</section>", i + 1)) {
+      ++sections;
+      const std::size_t back = text.rfind("href=\"#contents\"", i);
+      const std::size_t open = text.rfind("<section", i);
+      backs += back != std::string::npos && back > open ? 1 : 0;
+    }
+    EXPECT_GE(sections, 2u) << page;
+    EXPECT_GE(backs + 1, sections) << page;  // the study page's outer wrapper has none of its own
+  }
   EXPECT_NE(html.find("<td class=\"pass\">PASS</td>"), std::string::npos);
   EXPECT_NE(html.find("<li>one two</li>"), std::string::npos);  // Comparability, continued line
+}
+
+TEST(ReportHtml, RepeatedSvgIdsBecomeUnique) {
+  const std::string svg =
+      "<svg><g id='gnuplot_plot_1a'><path d='M0'/></g><g id='gnuplot_plot_1a'/>"
+      "<g id=\"x\"/><use xlink:href='#gnuplot_plot_1a'/></svg>";
+  const std::string out = UniqueSvgIds(svg);
+  EXPECT_NE(out.find("id='gnuplot_plot_1a'"), std::string::npos);
+  EXPECT_NE(out.find("id='gnuplot_plot_1a-2'"), std::string::npos);
+  EXPECT_NE(out.find("id=\"x\""), std::string::npos);
+  EXPECT_NE(out.find("href='#gnuplot_plot_1a'"), std::string::npos);
+  const std::string inlined = InlineSvg(svg, "f3-", "t");
+  EXPECT_NE(inlined.find("id='f3-gnuplot_plot_1a-2'"), std::string::npos);
+  EXPECT_NE(inlined.find("href='#f3-gnuplot_plot_1a'"), std::string::npos);
 }
 
 }  // namespace
