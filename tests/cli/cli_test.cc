@@ -55,6 +55,29 @@ TEST_F(Cli, ListEverySection) {
   EXPECT_NE(r.out.find("docs/model.md §4.1"), std::string::npos);
 }
 
+// A sliding-mode gain below the bound the disturbances imply is a warning on stderr, not an
+// error (issue 16 §5): validate and analyze still succeed, and say whether an observer runs.
+TEST_F(Cli, ValidateAndAnalyzeWarnWhenTheSwitchingGainIsBelowTheDisturbanceBound) {
+  const Result v = Run("validate scenarios/s1-paper.yaml");
+  EXPECT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_NE(v.out.find(": ok"), std::string::npos);
+  EXPECT_NE(
+      v.err.find("scenarios/s1-paper.yaml: warning: controller.x.k = 0.5 m/s^2 is below the "
+                 "x-channel disturbance bound 1.7 m/s^2 (disturbances[0] paper_random: |mu| + "
+                 "3 sigma = 0.5 + 3 x 0.4); its disturbance observer compensates d_hat"),
+      std::string::npos)
+      << v.err;
+  EXPECT_EQ(Lines(v.err), 3) << v.err;  // x, y, z: D1 has no attitude part
+  const Result a = Run("analyze scenarios/s1-paper.yaml");
+  EXPECT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_NE(a.err.find("warning: controller.z.k = 0.5 m/s^2 is below the z-channel"),
+            std::string::npos)
+      << a.err;
+  // No disturbance (S0, the noise-free step S7), no bound.
+  EXPECT_EQ(Run("validate scenarios/s0-nominal.yaml").err, "");
+  EXPECT_EQ(Run("validate scenarios/s7-step.yaml").err, "");
+}
+
 TEST_F(Cli, ValidateEveryShippedScenario) {
   for (const char* s : {"s0-nominal", "s1-paper", "s1-strong", "s2-wind", "s3-payload",
                         "s4-rotor-loss", "s5-circle", "s6-diamond", "s7-step"}) {
