@@ -266,18 +266,23 @@ void Session::WriteResults() {
 }
 
 // The Table 6 execution time (experiment/timing.h): every group's controller replayed on its own
-// recorded inputs, one group at a time on this thread, after every run has finished (so no other
-// run competes for the machine).
+// recorded inputs on this thread, in interleaved rounds (repetition r of every group, then r + 1),
+// after every run has finished (so no other run competes for the machine).
 void Session::RunTimingPass(ExperimentSummary& summary) const {
   if (!opt_.quiet) {
     fmt::print(stderr, "{}: timing pass: {} controllers replayed on recorded inputs\n", plan_.name,
                plan_.groups.size());
   }
   const std::size_t seeds = plan_.seeds.size();
+  std::vector<std::size_t> measured;
+  std::vector<const ScenarioParams*> scenarios;
   for (std::size_t g = 0; g < plan_.groups.size() && g < summary.groups.size(); ++g) {
     if (summary.groups[g].runs == 0 || g * seeds >= plan_.runs.size()) continue;
-    summary.groups[g].replay = MeasureControllerReplay(plan_.runs[g * seeds].params);
+    measured.push_back(g);
+    scenarios.push_back(&plan_.runs[g * seeds].params);
   }
+  const std::vector<ReplayTiming> timings = MeasureControllerReplays(scenarios);
+  for (std::size_t i = 0; i < measured.size(); ++i) summary.groups[measured[i]].replay = timings[i];
 }
 
 int Session::Execute() {

@@ -11,9 +11,15 @@
 // the p99 over every timed call of every repetition (median ≤ p99 by construction), the mean, the
 // range of the repetitions' own medians (how stable the number is), and the timer's own cost per
 // reading pair (included in every per-call time).
+//
+// Several groups are measured together in rounds (MeasureControllerReplays): round r replays
+// repetition r of every group in turn, so a change of the machine's load or clock during the pass
+// falls on every controller alike instead of on the ones measured while it lasted, and the
+// ranking of the medians does not depend on the order the groups are listed in.
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "rotorlab/sim/scenario.h"
 
@@ -40,5 +46,11 @@ struct ReplayTiming {
 // warmup_calls < 0). A run that diverges before record_s replays the calls it made.
 ReplayTiming MeasureControllerReplay(const ScenarioParams& scenario,
                                      const ReplayTimingOptions& options = {});
+
+// The same for several scenarios, measured in interleaved rounds (above); one result per
+// scenario, in order. Memory: every scenario's recorded inputs at once (about 5 MB per scenario
+// at the defaults).
+std::vector<ReplayTiming> MeasureControllerReplays(
+    const std::vector<const ScenarioParams*>& scenarios, const ReplayTimingOptions& options = {});
 
 }  // namespace rotorlab

@@ -276,5 +276,35 @@ TEST(ReplayTiming, MedianAtMostP99AndEveryFieldSet) {
   EXPECT_THROW(MeasureControllerReplay(s, o), std::invalid_argument);
 }
 
+// Several groups in interleaved rounds: one result per scenario, in order, each with its own
+// calls (a 100-Hz inner loop gives a fifth of the calls), every field set as for one group.
+TEST(ReplayTiming, SeveralGroupsInRoundsOneResultEach) {
+  ScenarioParams pd;
+  ScenarioParams slow;  // the same PD with its inner loop at 100 Hz
+  slow.rates.inner_hz = 100.0;
+  ReplayTimingOptions o;
+  o.record_s = 0.5;
+  o.repetitions = 2;
+  o.warmup_calls = 10;
+  const std::vector<ReplayTiming> t = MeasureControllerReplays({&pd, &slow, &pd}, o);
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0].calls_per_repetition, t[2].calls_per_repetition);
+  EXPECT_GT(t[0].calls_per_repetition, 200u);
+  EXPECT_GT(t[1].calls_per_repetition, 30u);
+  EXPECT_LE(t[1].calls_per_repetition, 41u);  // 0.5 s at 100 Hz, less the warm-up
+  for (const ReplayTiming& r : t) {
+    EXPECT_EQ(r.repetitions, 2);
+    EXPECT_LE(r.median_us, r.p99_us);
+    EXPECT_LE(r.repetition_median_min_us, r.repetition_median_max_us);
+  }
+  // Too few calls for the warm-up: nothing timed, no division by zero.
+  o.warmup_calls = 100000;
+  const std::vector<ReplayTiming> none = MeasureControllerReplays({&pd}, o);
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_EQ(none[0].calls_per_repetition, 0u);
+  EXPECT_EQ(none[0].median_us, 0.0);
+  EXPECT_TRUE(MeasureControllerReplays({}, o).empty());
+}
+
 }  // namespace
 }  // namespace rotorlab
