@@ -1,5 +1,6 @@
 // `rotorlab run` and `rotorlab reproduce` as a user runs them: outputs, determinism across --jobs,
-// interruption and --resume, bad input, and the ordering of spec §15.3 in a short reproduction.
+// interruption and --resume, bad input, and the ordering of docs/model.md §15.3 in a short
+// reproduction.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -286,7 +287,7 @@ TEST_F(ExperimentCli, BadInputIsOneLineAndExitTwo) {
   }
 }
 
-// `reproduce --seeds 2` on a 40-s horizon: the ordering of spec §15.3 on S1 (fair presets).
+// `reproduce --seeds 2` on a 40-s horizon: the ordering of docs/model.md §15.3 on S1 (the presets).
 TEST_F(ExperimentCli, ReproduceShowsThePaperOrdering) {
   const fs::path out = dir_ / "repro";
   const Result r =
@@ -319,6 +320,14 @@ TEST_F(ExperimentCli, ReproduceShowsThePaperOrdering) {
   EXPECT_GT(mean("fsmc", "steady_state_error_m"), 2.0 * mean("dlsdf", "steady_state_error_m"));
   const std::string md = ReadFile(out / "summary.md");
   EXPECT_NE(md.find("ompar"), std::string::npos);  // the comparability section
+  // Readers do not have the specification: the summaries cite docs/model.md (issue 16 §7).
+  const std::string json_text = ReadFile(out / "summary.json");
+  for (const std::string* text : {&md, &json_text}) {
+    EXPECT_EQ(text->find("spec §"), std::string::npos);
+    EXPECT_EQ(text->find("Spec §"), std::string::npos);
+    EXPECT_EQ(text->find("(spec"), std::string::npos);
+  }
+  EXPECT_NE(md.find("docs/model.md §"), std::string::npos);
 }
 
 }  // namespace

@@ -562,6 +562,7 @@ void ReportCli::CheckChromiumShowsTheTablesAndEveryFigure() {
     EXPECT_LT(intro, findings);
     EXPECT_LT(findings, page->find("class=\"scenario\""));
     EXPECT_EQ(page->find("rotorlab:study-preamble"), std::string::npos);
+    EXPECT_EQ(page->find("spec §"), std::string::npos);  // docs/model.md is cited instead
   }
   const std::vector<std::string> ids = FigureIds(ReadFile(Out() / "report-tiny.html"));
   ASSERT_EQ(ids.size(), 13u);
