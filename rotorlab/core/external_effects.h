@@ -17,6 +17,10 @@ struct ExternalEffects {
   double added_mass_kg = 0.0;    // payload carried on top of the nominal mass (D3)
   // eta_i in (0, 1]: thrust and drag scale of rotor i (D4)
   Vec4 rotor_effectiveness = Vec4::Ones();
+  // Velocity of the air at the vehicle [m/s], world frame: the wind field of the wind
+  // disturbances (mean, gust, turbulence). The plant's aerodynamics (aero.enabled) act on the
+  // airspeed v - wind_W; without them only the wind disturbance's own linear drag uses it.
+  Vec3 wind_W = Vec3::Zero();
   SensorFaults sensor_faults;
 
   // Back to the defaults, copied from a constant: assigning a fresh temporary made GCC copy it with

@@ -65,6 +65,7 @@ void WindDisturbance::DoApply(double t, double dt, const StateVector& x, Externa
     wind_W += 0.5 * params_.gust_amplitude_mps * (1.0 - std::cos(phase)) * gust_direction_W_;
   }
   last_wind_W_ = wind_W;
+  effects.wind_W += wind_W;
   effects.force_W += params_.drag_coeff_Nspm.cwiseProduct(wind_W - v_W);
 }
 

@@ -1,5 +1,6 @@
 #include "rotorlab/dynamics/mixer.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 
@@ -18,9 +19,17 @@ Mixer::Mixer(const QuadrotorParams& params)
       kd_(params.drag_coeff),
       arm_(params.arm_length_m),
       w_min_(params.min_rotor_thrust_N / params.thrust_coeff),
-      w_max_(params.max_rotor_thrust_N / params.thrust_coeff) {}
+      w_max_(params.max_rotor_thrust_N / params.thrust_coeff),
+      paper_geometry_(params.IsPaperGeometry()),
+      r_B_(params.RotorPositionsB()),
+      directions_(params.rotor_directions),
+      inverse_(params.AllocationMatrix().inverse()) {}
 
 Vec4 Mixer::SquaredSpeeds(const Command& command) const {
+  if (!paper_geometry_) {
+    const Vec4 u(command.thrust_N, command.tau_B.x(), command.tau_B.y(), command.tau_B.z());
+    return (inverse_ * u) / kt_;
+  }
   // Closed-form inverse of the eq. (15) matrix (spec §2.2), with U2 = tau_x/l and U3 = tau_y/l.
   const double a = command.thrust_N / (4.0 * kt_);
   const double b2 = command.tau_B.x() / (arm_ * 2.0 * kt_);
@@ -50,7 +59,11 @@ Command Mixer::Forward(const Vec4& rotor_speed, const Vec4& effectiveness) const
   const Vec4 f = kt_ * w;
   Command out;
   out.thrust_N = f.sum();
-  out.tau_B = {arm_ * (f[3] - f[1]), arm_ * (f[2] - f[0]), kd_ * (-w[0] + w[1] - w[2] + w[3])};
+  if (paper_geometry_) {
+    out.tau_B = {arm_ * (f[3] - f[1]), arm_ * (f[2] - f[0]), kd_ * (-w[0] + w[1] - w[2] + w[3])};
+  } else {
+    out.tau_B = {r_B_.col(1).dot(f), -r_B_.col(0).dot(f), kd_ * directions_.dot(w)};
+  }
   return out;
 }
 

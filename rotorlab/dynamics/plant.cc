@@ -3,11 +3,46 @@
 #include <cmath>
 
 #include "rotorlab/core/rotation.h"
+#include "rotorlab/dynamics/plant_internal.h"
 
 namespace rotorlab {
 
-QuadrotorPlant::QuadrotorPlant(const QuadrotorParams& params, const PlantOptions& options)
-    : params_(params), options_(options) {}
+ValidationIssues GroundEffectParams::Validate() const {
+  ValidationIssues out;
+  CheckInterval(out, "ground_height_m", ground_height_m, {-10000.0, 10000.0});
+  return out;
+}
+
+QuadrotorPlant::QuadrotorPlant(const QuadrotorParams& params, const PlantOptions& options,
+                               const AeroParams& aero_params,
+                               const GroundEffectParams& ground_effect)
+    : params_(params), options_(options), aero_(aero_params), ground_effect_(ground_effect) {
+  const bool aero = aero_params.enabled;
+  const bool ground = ground_effect.enabled;
+  if (aero && ground) {
+    rotor_model_ = RotorModel::kAeroGround;
+  } else if (aero) {
+    rotor_model_ = RotorModel::kAero;
+  } else if (ground) {
+    rotor_model_ = RotorModel::kGround;
+  } else {
+    rotor_model_ = params.IsPaperGeometry() ? RotorModel::kPaper : RotorModel::kGeometry;
+  }
+  geometry_.r_B = params.RotorPositionsB();
+  geometry_.directions = params.rotor_directions;
+  if (aero) {
+    const AeroParams& a = aero_params;
+    if (a.frame_drag) geometry_.frame_drag = params.frame_drag_coeff;
+    if (a.rotor_drag) {
+      geometry_.rotor_drag = params.rotor_drag_coeff;
+      geometry_.inflow_drag = params.induced_inflow_coeff;
+    }
+    if (a.translational_lift) geometry_.lift = params.translational_lift_coeff;
+    if (a.blade_flapping) geometry_.flapping = params.flapping_coeff;
+  }
+  geometry_.rotor_radius_m = params.rotor_radius_m;
+  geometry_.ground_height_m = ground_effect.ground_height_m;
+}
 
 namespace {
 
@@ -32,7 +67,6 @@ template <class GetTrig>
 
   // Trigonometry once, shared by the thrust direction and the Euler-rate matrix.
   const EulerTrig trig = get_trig();
-  const double cf = trig.cf, sf = trig.sf, ct = trig.ct, st = trig.st;
   const Vec3 z_B_W = ThrustDirectionW(trig);
 
   StateVector xdot;
@@ -46,41 +80,32 @@ template <class GetTrig>
     RotorSpeed(xdot).setZero();
   }
 
-  const Vec3& J = P.inertia_kgm2;
-  const double p = x[state_index::kBodyRate], q = x[state_index::kBodyRate + 1],
-               r = x[state_index::kBodyRate + 2];
-  const Vec3 torque = tau_B + fx.torque_B;
-  if (options.model == PlantModel::kFull) {
-    // eta' = W(eta) w (spec §2.3); singular at theta = +-pi/2, guarded by CheckDivergence.
-    const double sq_cr = sf * q + cf * r;
-    Euler(xdot) = Vec3(p + sq_cr * st / ct, cf * q - sf * r, sq_cr / ct);
-    // J w' = tau - w x (J w) - w x (J_r Omega_r e3) - J_r Omega_r' e3 + tau_ext.
-    const double Jr = P.rotor_inertia_kgm2;
-    const double omega_r = omega[0] - omega[1] + omega[2] - omega[3];
-    const Vec4 od = RotorSpeed(xdot);
-    const double omega_r_dot = od[0] - od[1] + od[2] - od[3];
-    BodyRate(xdot) = Vec3((torque.x() + (J.y() - J.z()) * q * r - Jr * q * omega_r) / J.x(),
-                          (torque.y() + (J.z() - J.x()) * p * r + Jr * p * omega_r) / J.y(),
-                          (torque.z() + (J.x() - J.y()) * p * q - Jr * omega_r_dot) / J.z());
-  } else {
-    // Design model (spec §2.4): the w slot holds the Euler rates, eta' = w, J_r = 0.
-    Euler(xdot) = BodyRate(x);
-    BodyRate(xdot) = Vec3((torque.x() + (J.y() - J.z()) * q * r) / J.x(),
-                          (torque.y() + (J.z() - J.x()) * p * r) / J.y(),
-                          (torque.z() + (J.x() - J.y()) * p * q) / J.z());
-  }
+  plant_internal::AttitudeDerivatives(
+      P, options, x, trig, tau_B + fx.torque_B,
+      [](const auto& o) { return o[0] - o[1] + o[2] - o[3]; }, xdot);
   return xdot;
 }
 
 }  // namespace
 
 StateVector QuadrotorPlant::CalcDerivatives(const StateVector& x, const PlantInput& u) const {
-  return Derivatives(params_, options_, x, u, [&x] { return CalcEulerTrig(Euler(x)); });
+  if (rotor_model_ == RotorModel::kPaper) {
+    return Derivatives(params_, options_, x, u, [&x] { return CalcEulerTrig(Euler(x)); });
+  }
+  return plant_internal::GeneralDerivatives(*this, x, u, CalcEulerTrig(Euler(x)));
 }
 
 StateVector QuadrotorPlant::CalcDerivatives(const StateVector& x, const PlantInput& u,
                                             const EulerTrig& trig) const {
-  return Derivatives(params_, options_, x, u, [&trig] { return trig; });
+  if (rotor_model_ == RotorModel::kPaper) {
+    return Derivatives(params_, options_, x, u, [&trig] { return trig; });
+  }
+  return plant_internal::GeneralDerivatives(*this, x, u, trig);
+}
+
+PlantAeroOutputs QuadrotorPlant::GeneralAeroOutputs(const StateVector& x, const PlantInput& u,
+                                                    const EulerTrig& trig) const {
+  return plant_internal::GeneralAeroOutputs(*this, x, u, trig);
 }
 
 Vec3 QuadrotorPlant::CalcSpecificForceB(const StateVector& x, const StateVector& xdot) const {
@@ -95,7 +120,11 @@ Vec3 QuadrotorPlant::CalcSpecificForceB(const StateVector& /*x*/, const StateVec
 
 StateVector QuadrotorPlant::HoverState() const {
   StateVector x = StateVector::Zero();
-  RotorSpeed(x).setConstant(params_.hover_rotor_speed());
+  if (params_.rotor_layout == RotorLayout::kExplicit) {
+    RotorSpeed(x) = params_.HoverRotorSpeeds();
+  } else {
+    RotorSpeed(x).setConstant(params_.hover_rotor_speed());
+  }
   return x;
 }
 
@@ -104,42 +133,38 @@ namespace {
 // CalcDerivatives with its body inlined into the integrator: a stage's derivative then stays in
 // registers for the next stage, where the returned vector used to be stored and reloaded (its
 // 8-byte stores read back with 16-byte loads, which stalls store forwarding on every stage).
-// The attitude's sin and cos at each later stage come from the first stage's by angle addition
-// (EulerTrigAfter): the stage angles are eta + c k_eta with c k_eta a fraction of a step's turn.
-template <class GetTrig>
-[[gnu::always_inline]] inline StateVector StageDerivatives(const QuadrotorPlant& plant,
-                                                           const StateVector& y,
-                                                           const PlantInput& u, GetTrig get_trig) {
-  return Derivatives(plant.params(), plant.options(), y, u, get_trig);
-}
-
 void Rk4Stages(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h,
                const StateVector& k1, const EulerTrig& trig) {
-  const double h2 = 0.5 * h;
-  const Vec3 eta = Euler(x);
-  const StateVector k2 = StageDerivatives(
-      plant, x + h2 * k1, u, [&] { return EulerTrigAfter(eta, trig, h2 * Euler(k1)); });
-  const StateVector k3 = StageDerivatives(
-      plant, x + h2 * k2, u, [&] { return EulerTrigAfter(eta, trig, h2 * Euler(k2)); });
-  const StateVector k4 = StageDerivatives(plant, x + h * k3, u,
-                                          [&] { return EulerTrigAfter(eta, trig, h * Euler(k3)); });
-  x += (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4);
+  plant_internal::Rk4Stages(
+      [&](const StateVector& y, auto get_trig) {
+        return Derivatives(plant.params(), plant.options(), y, u, get_trig);
+      },
+      x, h, k1, trig);
 }
 
 }  // namespace
 
 void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h) {
   const EulerTrig trig = CalcEulerTrig(Euler(x));
-  Rk4Stages(plant, x, u, h, StageDerivatives(plant, x, u, [&trig] { return trig; }), trig);
+  if (plant.rotor_model() != RotorModel::kPaper) {
+    plant_internal::GeneralRk4Stages(plant, x, u, h, plant.CalcDerivatives(x, u, trig), trig);
+    return;
+  }
+  Rk4Stages(plant, x, u, h,
+            Derivatives(plant.params(), plant.options(), x, u, [&trig] { return trig; }), trig);
 }
 
 void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h,
              const StateVector& xdot_start) {
-  Rk4Stages(plant, x, u, h, xdot_start, CalcEulerTrig(Euler(x)));
+  StepRk4(plant, x, u, h, xdot_start, CalcEulerTrig(Euler(x)));
 }
 
 void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h,
              const StateVector& xdot_start, const EulerTrig& trig) {
+  if (plant.rotor_model() != RotorModel::kPaper) {
+    plant_internal::GeneralRk4Stages(plant, x, u, h, xdot_start, trig);
+    return;
+  }
   Rk4Stages(plant, x, u, h, xdot_start, trig);
 }
 
@@ -180,24 +205,16 @@ ChannelDisturbance CalcChannelDisturbance(const StateVector& x, const StateVecto
 
 ChannelDisturbance CalcChannelDisturbance(const StateVector& x, const StateVector& xdot,
                                           const QuadrotorParams& nominal, const EulerTrig& trig) {
+  if (!nominal.IsPaperGeometry()) [[unlikely]] {
+    return plant_internal::GeneralChannelDisturbance(x, xdot, nominal, trig);
+  }
   const Vec4 w = RotorSpeed(x).cwiseAbs2();
   const double kt = nominal.thrust_coeff;
   const double U1 = kt * w.sum();
   const Vec3 tau_B(nominal.arm_length_m * kt * (w[3] - w[1]),
                    nominal.arm_length_m * kt * (w[2] - w[0]),
                    nominal.drag_coeff * (-w[0] + w[1] - w[2] + w[3]));
-  const Vec3 model_acc_W =
-      (U1 / nominal.mass_kg) * ThrustDirectionW(trig) - nominal.gravity_mps2 * Vec3::UnitZ();
-  const Vec3 w_B = BodyRate(x);
-  const Vec3& J = nominal.inertia_kgm2;
-  // -w x (J w), written out as in the truth model.
-  const Vec3 gyro((J.y() - J.z()) * w_B.y() * w_B.z(), (J.z() - J.x()) * w_B.x() * w_B.z(),
-                  (J.x() - J.y()) * w_B.x() * w_B.y());
-  const Vec3 model_wdot = (tau_B + gyro).cwiseQuotient(J);
-  ChannelDisturbance d;
-  d.translational = Velocity(xdot) - model_acc_W;
-  d.rotational = BodyRate(xdot) - model_wdot;
-  return d;
+  return plant_internal::ChannelDisturbanceOf(x, xdot, nominal, trig, U1, tau_B);
 }
 
 }  // namespace rotorlab

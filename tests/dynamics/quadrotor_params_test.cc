@@ -16,7 +16,7 @@ bool HasKey(const ValidationIssues& issues, const std::string& key) {
 }
 
 TEST(QuadrotorParams, PresetsAreValid) {
-  ASSERT_EQ(AirframePresets().size(), 2u);
+  ASSERT_EQ(AirframePresets().size(), 4u);
   for (const auto& preset : AirframePresets()) {
     const QuadrotorParams p = preset.make();
     EXPECT_EQ(p.name, preset.name);
