@@ -6,8 +6,9 @@
 //
 // Adding a params struct (a new controller, trajectory or disturbance kind) means one overload
 // here; the key names are the struct's field names. Supported field types: double, integers, bool,
-// std::string, std::optional<double>, fixed-size Eigen column vectors, enums with an EnumNames
-// specialisation below, and nested structs that have their own VisitFields.
+// std::string, std::optional<double>, fixed-size Eigen column vectors and matrices (a matrix is a
+// list of rows), enums with an EnumNames specialisation below, and nested structs that have their
+// own VisitFields.
 
 #include <array>
 #include <string_view>
@@ -33,6 +34,11 @@ struct EnumNames<PlantModel> {
       {"full", PlantModel::kFull},
       {"design", PlantModel::kDesign},
   }};
+};
+
+template <>
+struct EnumNames<RotorLayout> {
+  static constexpr auto kValues = kRotorLayoutNames;
 };
 
 template <>
@@ -85,6 +91,41 @@ void VisitFields(V& v, QuadrotorParams& p) {
   v("min_rotor_thrust_N", p.min_rotor_thrust_N);
   v("max_rotor_thrust_N", p.max_rotor_thrust_N);
   v("motor_time_constant_s", p.motor_time_constant_s);
+  v("rotor_layout", p.rotor_layout);
+  v("rotor_positions_m", p.rotor_positions_m);
+  v("rotor_directions", p.rotor_directions);
+  v("rotor_radius_m", p.rotor_radius_m);
+  v("frame_drag_coeff", p.frame_drag_coeff);
+  v("rotor_drag_coeff", p.rotor_drag_coeff);
+  v("induced_inflow_coeff", p.induced_inflow_coeff);
+  v("translational_lift_coeff", p.translational_lift_coeff);
+  v("flapping_coeff", p.flapping_coeff);
+}
+
+template <class V>
+void VisitFields(V& v, AeroParams& p) {
+  v("enabled", p.enabled);
+  v("frame_drag", p.frame_drag);
+  v("rotor_drag", p.rotor_drag);
+  v("translational_lift", p.translational_lift);
+  v("blade_flapping", p.blade_flapping);
+}
+
+template <class V>
+void VisitFields(V& v, GroundEffectParams& p) {
+  v("enabled", p.enabled);
+  v("ground_height_m", p.ground_height_m);
+}
+
+template <class V>
+void VisitFields(V& v, BatteryParams& p) {
+  v("enabled", p.enabled);
+  v("cell_count", p.cell_count);
+  v("capacity_mAh", p.capacity_mAh);
+  v("internal_resistance_ohm", p.internal_resistance_ohm);
+  v("initial_soc", p.initial_soc);
+  v("ocv_per_cell_V", p.ocv_per_cell_V);
+  v("efficiency", p.efficiency);
 }
 
 template <class V>
@@ -397,6 +438,9 @@ void VisitFields(V& v, ScenarioParams& p) {
   v("horizon_s", p.horizon_s);
   v("airframe", p.airframe);
   v("plant", p.plant);
+  v("aero", p.aero);
+  v("ground_effect", p.ground_effect);
+  v("battery", p.battery);
   v("rates", p.rates);
   v("initial", p.initial);
   v("trajectory", p.trajectory);

@@ -29,6 +29,7 @@
 #include "rotorlab/config/config_error.h"
 #include "rotorlab/config/kinds.h"
 #include "rotorlab/config/params_fields.h"
+#include "rotorlab/config/read_text.h"
 #include "rotorlab/config/yaml_text.h"
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/dynamics/quadrotor_params.h"
@@ -236,16 +237,22 @@ class Reader {
     out = ScalarText(node, key, "a string");
   }
 
-  template <int N>
-  void Read(const YAML::Node& node, const std::string& key, Eigen::Matrix<double, N, 1>& out) {
-    if (!node.IsSequence() || node.size() != static_cast<std::size_t>(N)) {
-      const std::string got =
-          node.IsSequence() ? fmt::format("a list of {}", node.size()) : Describe(node);
-      Fail(key, fmt::format("expected a list of {} numbers, got {}", N, got));
-    }
-    for (int i = 0; i < N; ++i) {
-      out[i] =
-          ReadNumber(node[static_cast<std::size_t>(i)], IndexKey(key, static_cast<std::size_t>(i)));
+  // A fixed-size vector is a list of N numbers, `[x, y, z]`; a matrix a list of its R rows, each
+  // a list of C numbers, `[[a, b, c], ...]` (entry keys "key[i]" and "key[i][j]").
+  template <int R, int C>
+  void Read(const YAML::Node& node, const std::string& key, Eigen::Matrix<double, R, C>& out) {
+    if constexpr (C == 1) {
+      ReadRow(node, key, R, [&](int i, double value) { out(i, 0) = value; });
+    } else {
+      if (!node.IsSequence() || node.size() != static_cast<std::size_t>(R)) {
+        Fail(key, fmt::format("expected a list of {} rows of {} numbers, got {}", R, C,
+                              ListLength(node)));
+      }
+      for (int i = 0; i < R; ++i) {
+        const std::string row_key = IndexKey(key, static_cast<std::size_t>(i));
+        ReadRow(node[static_cast<std::size_t>(i)], row_key, C,
+                [&](int j, double value) { out(i, j) = value; });
+      }
     }
   }
 
@@ -360,6 +367,22 @@ class Reader {
   std::string ScalarText(const YAML::Node& node, const std::string& key, std::string_view what) {
     if (!node.IsScalar()) Fail(key, fmt::format("expected {}, got {}", what, Describe(node)));
     return node.Scalar();
+  }
+
+  static std::string ListLength(const YAML::Node& node) {
+    return node.IsSequence() ? fmt::format("a list of {}", node.size()) : Describe(node);
+  }
+
+  // A list of exactly n numbers, each passed to set(index, value).
+  template <class Set>
+  void ReadRow(const YAML::Node& node, const std::string& key, int n, Set set) {
+    if (!node.IsSequence() || node.size() != static_cast<std::size_t>(n)) {
+      Fail(key, fmt::format("expected a list of {} numbers, got {}", n, ListLength(node)));
+    }
+    for (int i = 0; i < n; ++i) {
+      set(i, ReadNumber(node[static_cast<std::size_t>(i)],
+                        IndexKey(key, static_cast<std::size_t>(i))));
+    }
   }
 
   double ReadNumber(const YAML::Node& node, const std::string& key) {
@@ -606,21 +629,7 @@ ScenarioParams ParseScenario(std::string_view yaml_text, std::string_view source
 
 ScenarioParams LoadScenarioFile(const std::filesystem::path& path,
                                 const std::vector<std::string>& overrides) {
-  const std::string source = path.string();
-  std::FILE* file = std::fopen(source.c_str(), "rb");
-  if (file == nullptr) {
-    throw ConfigError(source, 0, "", fmt::format("cannot read: {}", std::strerror(errno)));
-  }
-  std::string text;
-  char buffer[65536];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, n);
-  const bool failed = std::ferror(file) != 0;
-  const int error = errno;
-  std::fclose(file);
-  if (failed)
-    throw ConfigError(source, 0, "", fmt::format("cannot read: {}", std::strerror(error)));
-  return ParseScenario(text, source, overrides);
+  return ParseScenario(config_internal::ReadTextFile(path), path.string(), overrides);
 }
 
 }  // namespace rotorlab

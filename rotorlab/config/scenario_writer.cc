@@ -92,14 +92,17 @@ class Writer {
   void Write(int indent, std::string_view key, const std::string& value) {
     Line(indent, key, Quote(value));
   }
-  template <int N>
-  void Write(int indent, std::string_view key, const Eigen::Matrix<double, N, 1>& value) {
-    std::string list = "[";
-    for (int i = 0; i < N; ++i) {
-      if (i > 0) list += ", ";
-      list += FormatDouble(value[i]);
+  // A vector as `[x, y, z]`, a matrix as the list of its rows `[[a, b, c], ...]` (the reader's
+  // forms).
+  template <int R, int C>
+  void Write(int indent, std::string_view key, const Eigen::Matrix<double, R, C>& value) {
+    if constexpr (C == 1) {
+      Line(indent, key, List(R, [&](int i) { return FormatDouble(value(i, 0)); }));
+    } else {
+      Line(indent, key, List(R, [&](int i) {
+             return List(C, [&](int j) { return FormatDouble(value(i, j)); });
+           }));
     }
-    Line(indent, key, list + "]");
   }
   template <class E>
   requires std::is_enum_v<E>
@@ -152,6 +155,17 @@ class Writer {
   }
 
  private:
+  // "[a, b, c]" of item(0) ... item(n - 1).
+  template <class Item>
+  static std::string List(int n, Item item) {
+    std::string list = "[";
+    for (int i = 0; i < n; ++i) {
+      if (i > 0) list += ", ";
+      list += item(i);
+    }
+    return list + "]";
+  }
+
   void Line(int indent, std::string_view key, std::string_view value) {
     out_ += std::string(static_cast<std::size_t>(indent), ' ');
     out_ += key;

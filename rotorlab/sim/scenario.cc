@@ -137,6 +137,8 @@ ValidationIssues ScenarioParams::Validate() const {
   if (name.empty()) out.push_back({"name", "\"\"", "must not be empty"});
   CheckInterval(out, "horizon_s", horizon_s, {0.0, 100000.0, true, false});
   AppendWithPrefix(out, "airframe", airframe.Validate());
+  AppendWithPrefix(out, "ground_effect", ground_effect.Validate());
+  AppendWithPrefix(out, "battery", battery.Validate());
   AppendWithPrefix(out, "rates", rates.Validate());
   AppendWithPrefix(out, "initial", initial.Validate());
   AppendWithPrefix(out, "trajectory", ValidateTrajectory(trajectory));
@@ -158,6 +160,28 @@ ValidationIssues ScenarioParams::Validate() const {
     out.push_back({"controller.adaptation.enabled", "true",
                    "needs a disturbance observer (estimation.observer.kind is none for this "
                    "controller; set it to eso or acceleration)"});
+  }
+  // PID's thrust limits are fractions of the rotors' total (PX4's convention): on an airframe with
+  // a large thrust-to-weight ratio (the Hummingbird's is 10) the default floor is above the hover
+  // thrust and the vehicle could never descend.
+  if (const auto* pid = std::get_if<PidParams>(&controller)) {
+    const double total = 4.0 * airframe.max_rotor_thrust_N;
+    const double hover = airframe.hover_thrust_N();
+    if (pid->min_thrust_frac * total >= hover) {
+      out.push_back(
+          {"controller.min_thrust_frac", FormatNumber(pid->min_thrust_frac),
+           fmt::format("must be below m g / (4 airframe.max_rotor_thrust_N) = {:.4g}: "
+                       "the thrust floor {:.4g} N is not below the hover thrust {:.4g} N, "
+                       "so the vehicle could not descend",
+                       hover / total, pid->min_thrust_frac * total, hover)});
+    }
+    if (pid->max_thrust_frac * total <= hover) {
+      out.push_back({"controller.max_thrust_frac", FormatNumber(pid->max_thrust_frac),
+                     fmt::format("must be above m g / (4 airframe.max_rotor_thrust_N) = {:.4g}: "
+                                 "the thrust ceiling {:.4g} N is not above the hover thrust "
+                                 "{:.4g} N, so the vehicle could not climb",
+                                 hover / total, pid->max_thrust_frac * total, hover)});
+    }
   }
   if (sensors.lidar_enabled && TicksPer(rates.outer_hz, sensors.lidar_hz) == 0) {
     out.push_back({"sensors.lidar_hz", FormatNumber(sensors.lidar_hz),

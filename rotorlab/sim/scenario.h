@@ -14,6 +14,7 @@
 #include "rotorlab/core/types.h"
 #include "rotorlab/core/validation.h"
 #include "rotorlab/disturbance/disturbance_params.h"
+#include "rotorlab/dynamics/battery.h"
 #include "rotorlab/dynamics/plant.h"
 #include "rotorlab/dynamics/quadrotor_params.h"
 #include "rotorlab/estimation/estimation_params.h"
@@ -92,6 +93,8 @@ struct ScenarioParams {
   double horizon_s = 100.0;
   QuadrotorParams airframe = PaperAirframe();
   PlantOptions plant;
+  AeroParams aero;                   // the plant's aerodynamics (off by default)
+  GroundEffectParams ground_effect;  // off by default
   RateParams rates;
   InitialConditionParams initial;
   TrajectoryParams trajectory = HelixParams{};
@@ -99,6 +102,7 @@ struct ScenarioParams {
   ControllerParams controller = PdParams{};
   SensorParams sensors;
   EstimationParams estimation;
+  BatteryParams battery;
   // Spec §15.2 "paper mode": every controller except dlsdf runs on the true state with no motor
   // lag (and the observer its preset gives it); dlsdf keeps the scenario's sensing and lag.
   bool paper_mode = false;

@@ -60,7 +60,10 @@ TEST(ShippedScenarios, EveryFileParsesAndValidates) {
     EXPECT_EQ(ControllerName(s.controller), "dlsdf")
         << "the shipped scenarios fly the proposed controller";
     EXPECT_TRUE(names.insert(s.name).second) << "duplicate scenario name " << s.name;
-    EXPECT_EQ(s.horizon_s, s.name == "s7-step" ? 30.0 : 100.0);
+    // S7 is a 30-s step, the RotorPy cross-check the 4 s of its reference flight.
+    const double horizon =
+        s.name == "s7-step" ? 30.0 : (s.name == "xcheck-hummingbird-wind" ? 4.0 : 100.0);
+    EXPECT_EQ(s.horizon_s, horizon);
   }
 }
 
@@ -872,6 +875,88 @@ TEST(DumpScenarioYaml, SensorsEstimationAndAdaptationRoundTrip) {
   EXPECT_EQ(RoundTrip(t).estimation.observer.kind, ObserverChoice::kNone);
   t.estimation.observer.kind = ObserverChoice::kEso;
   EXPECT_EQ(RoundTrip(t).estimation.observer.kind, ObserverChoice::kEso);
+}
+
+}  // namespace
+}  // namespace rotorlab
+
+// ---------------------------------------------------------------- issue 19: layouts, aero, battery
+
+namespace rotorlab {
+namespace {
+
+TEST(AirframeGeometry, MatrixFieldReadsAndRoundTrips) {
+  const std::string text =
+      "name: g\n"
+      "airframe:\n"
+      "  preset: hummingbird\n"
+      "  rotor_layout: explicit\n"
+      "  rotor_positions_m: [[0.15, 0.1, 0.01], [0.12, -0.14, 0], [-0.1, -0.11, -0.01], "
+      "[-0.13, 0.12, 0.02]]\n"
+      "  rotor_directions: [1, -1, 1, -1]\n"
+      "aero: {enabled: true, blade_flapping: false}\n"
+      "ground_effect: {enabled: true, ground_height_m: 0.5}\n"
+      "battery: {enabled: true, cell_count: 3, capacity_mAh: 2100}\n";
+  const ScenarioParams s = ParseScenario(text, "g.yaml");
+  EXPECT_EQ(s.airframe.name, "hummingbird");
+  EXPECT_EQ(s.airframe.rotor_layout, RotorLayout::kExplicit);
+  EXPECT_EQ(s.airframe.rotor_positions_m(1, 1), -0.14);
+  EXPECT_EQ(s.airframe.rotor_positions_m(3, 2), 0.02);
+  EXPECT_TRUE(s.aero.enabled);
+  EXPECT_FALSE(s.aero.blade_flapping);
+  EXPECT_EQ(s.ground_effect.ground_height_m, 0.5);
+  EXPECT_EQ(s.battery.cell_count, 3);
+  const std::string dump = DumpScenarioYaml(s);
+  EXPECT_NE(dump.find("  rotor_positions_m: [[0.15, 0.1, 0.01], [0.12, -0.14, 0], "
+                      "[-0.1, -0.11, -0.01], [-0.13, 0.12, 0.02]]\n"),
+            std::string::npos)
+      << dump;
+  EXPECT_NE(dump.find("\naero:\n  enabled: true\n"), std::string::npos) << dump;
+  EXPECT_NE(dump.find("\nground_effect:\n"), std::string::npos) << dump;
+  EXPECT_NE(dump.find("  ocv_per_cell_V: [3.27, 3.69"), std::string::npos) << dump;
+  EXPECT_EQ(DumpScenarioYaml(RoundTrip(s)), dump);
+  // Overrides address rows and entries.
+  const ScenarioParams o = ParseScenario(
+      text, "g.yaml",
+      {"airframe.rotor_positions_m[2]=[-0.1, -0.12, 0]", "airframe.rotor_positions_m.0.2=0"});
+  EXPECT_EQ(o.airframe.rotor_positions_m(2, 1), -0.12);
+  EXPECT_EQ(o.airframe.rotor_positions_m(0, 2), 0.0);
+}
+
+TEST(AirframeGeometry, BadMatricesAndLayoutsNameTheKey) {
+  auto error = [](const std::string& airframe_lines) {
+    return ErrorOf([&] {
+      ParseScenario("name: g\nairframe:\n  rotor_layout: explicit\n" + airframe_lines, "g.yaml");
+    });
+  };
+  EXPECT_EQ(error("  rotor_positions_m: [[1, 0, 0], [0, 1, 0], [-1, 0, 0]]\n"),
+            "g.yaml:4: airframe.rotor_positions_m: expected a list of 4 rows of 3 numbers, got a "
+            "list of 3");
+  EXPECT_EQ(error("  rotor_positions_m: [[1, 0, 0], [0, 1], [-1, 0, 0], [0, -1, 0]]\n"),
+            "g.yaml:4: airframe.rotor_positions_m[1]: expected a list of 3 numbers, got a list "
+            "of 2");
+  EXPECT_EQ(error("  rotor_positions_m: [[1, 0, 0], [0, 1, x], [-1, 0, 0], [0, -1, 0]]\n"),
+            "g.yaml:4: airframe.rotor_positions_m[1][2]: expected a number, got 'x'");
+  EXPECT_EQ(
+      error("  rotor_positions_m: 3\n"),
+      "g.yaml:4: airframe.rotor_positions_m: expected a list of 4 rows of 3 numbers, got '3'");
+  EXPECT_EQ(ErrorOf([] { ParseScenario("name: g\nairframe: {rotor_layout: hexa}\n", "g.yaml"); }),
+            "g.yaml:2: airframe.rotor_layout: unknown value 'hexa'; valid values: plus, x, "
+            "explicit");
+  // A line of rotors: refused naming the keys, at the positions' line.
+  const std::string line =
+      error("  rotor_positions_m: [[0.2, 0, 0], [0.1, 0, 0], [-0.1, 0, 0], [-0.2, 0, 0]]\n");
+  EXPECT_EQ(line.rfind("g.yaml:4: airframe.rotor_positions_m: ", 0), 0u) << line;
+  EXPECT_NE(line.find("allocation matrix is singular"), std::string::npos) << line;
+  EXPECT_NE(line.find("rotor_directions"), std::string::npos) << line;
+  const std::string same = ErrorOf(
+      [] { ParseScenario("name: g\nairframe: {rotor_directions: [1, 1, 1, 1]}\n", "g.yaml"); });
+  EXPECT_EQ(
+      same.rfind("g.yaml:2: airframe.rotor_directions: [1, 1, 1, 1]: with rotor_layout plus", 0),
+      0u)
+      << same;
+  EXPECT_EQ(ErrorOf([] { ParseScenario("name: g\nbattery: {cell_count: 0}\n", "g.yaml"); }),
+            "g.yaml:2: battery.cell_count: 0 must be in [1, 100]");
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace rotorlab {
 namespace {
 
@@ -44,6 +46,34 @@ TEST(ScenarioParams, SectionsArePrefixed) {
   EXPECT_TRUE(HasKey(issues, "airframe.mass_kg"));
   EXPECT_TRUE(HasKey(issues, "horizon_s"));
   EXPECT_TRUE(HasKey(issues, "disturbances[0].rotor"));
+}
+
+TEST(ScenarioParams, PidThrustLimitsMustBracketTheHoverThrust) {
+  ScenarioParams s;
+  s.controller = PidParams{};
+  EXPECT_TRUE(s.Validate().empty());
+  s.airframe = HummingbirdAirframe();  // thrust-to-weight 10: the default floor 0.12 is too high
+  EXPECT_TRUE(HasKey(s.Validate(), "controller.min_thrust_frac"));
+  PidParams pid;
+  pid.min_thrust_frac = 0.02;
+  s.controller = pid;
+  EXPECT_TRUE(s.Validate().empty());
+  s.airframe = PaperAirframe();
+  pid.min_thrust_frac = 0.0;
+  pid.max_thrust_frac = 0.4;  // 0.4 x 4 x m g / 2 < m g
+  s.controller = pid;
+  EXPECT_TRUE(HasKey(s.Validate(), "controller.max_thrust_frac"));
+}
+
+TEST(ScenarioParams, NewSectionsAreValidatedWithTheirPrefix) {
+  ScenarioParams s;
+  s.ground_effect.ground_height_m = std::nan("");
+  s.battery.capacity_mAh = 0.0;
+  s.airframe.rotor_radius_m = -1.0;
+  const ValidationIssues issues = s.Validate();
+  EXPECT_TRUE(HasKey(issues, "ground_effect.ground_height_m"));
+  EXPECT_TRUE(HasKey(issues, "battery.capacity_mAh"));
+  EXPECT_TRUE(HasKey(issues, "airframe.rotor_radius_m"));
 }
 
 }  // namespace
