@@ -65,8 +65,8 @@ ROTORLAB_S1_RUN(se3);
 ROTORLAB_S1_RUN(stsmc);
 #undef ROTORLAB_S1_RUN
 
-// The part of BM_S1Run that is not the loop: Simulate() re-zeroes the whole preallocated log (53
-// columns x 100,002 rows, 42 MB) before each run.
+// The part of BM_S1Run that is not the loop: Simulate() re-zeroes the whole preallocated log (62
+// columns x 100,002 rows, 50 MB) before each run.
 void BM_S1LogRefill(benchmark::State& state) {
   const ScenarioParams s = S1Scenario("dlsdf");
   SimLog log(LogCapacity(s));

@@ -36,7 +36,7 @@ constexpr int kSweepRuns = 200;
 constexpr double kSweepHorizonS = 10.0;
 constexpr int kMemorySweepRuns = 2000;
 // The full 100-s horizon (about 90 s on two cores): each worker's reused log grows with the horizon
-// (53 columns at 1 kHz: 42 MB at 100 s), what the CLI keeps per run does not, so a shortened
+// (62 columns at 1 kHz: 50 MB at 100 s), what the CLI keeps per run does not, so a shortened
 // horizon would understate the peak.
 constexpr double kMemorySweepHorizonS = 100.0;
 constexpr int kMemorySweepJobs = 2;

@@ -171,6 +171,9 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
     if (result.status.exit == SimExit::kDiverged) {
       fmt::print(stderr, "{}: diverged at t = {:.3f} s ({})\n", scenario.name,
                  result.status.end_time_s, DivergenceReasonName(result.status.reason));
+    } else if (result.status.exit == SimExit::kBatteryEmpty) {
+      fmt::print(stderr, "{}: the battery emptied at t = {:.3f} s\n", scenario.name,
+                 result.status.end_time_s);
     }
     fmt::print("{}: {} with {} (seed {}): {} at t = {:.3f} s, {:.0f}x real time -> {}\n",
                opt->scenario, scenario.name, ControllerName(scenario.controller), scenario.seed,

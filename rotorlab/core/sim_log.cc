@@ -34,13 +34,13 @@ const std::array<LogColumnInfo, kLogColumnCount>& LogColumnTable() {
       {"az_ref", "m/s^2", "reference acceleration, world z"},
       {"psi_ref", "rad", "reference yaw"},
       {"U1", "N", "collective thrust achieved by the mixer (after saturation)"},
-      {"U2", "N", "roll input F4 - F2 achieved (roll torque = l*U2)"},
-      {"U3", "N", "pitch input F3 - F1 achieved (pitch torque = l*U3)"},
+      {"U2", "N", "roll input tau_x / l achieved (F4 - F2 in the + layout)"},
+      {"U3", "N", "pitch input tau_y / l achieved (F3 - F1 in the + layout)"},
       {"U4", "N*m", "yaw torque achieved"},
-      {"Omega1", "rad/s", "actual speed of rotor 1 (+x_B, CCW)"},
-      {"Omega2", "rad/s", "actual speed of rotor 2 (-y_B, CW)"},
-      {"Omega3", "rad/s", "actual speed of rotor 3 (-x_B, CCW)"},
-      {"Omega4", "rad/s", "actual speed of rotor 4 (+y_B, CW)"},
+      {"Omega1", "rad/s", "actual speed of rotor 1 (+x_B, CCW in the + layout)"},
+      {"Omega2", "rad/s", "actual speed of rotor 2 (-y_B, CW in the + layout)"},
+      {"Omega3", "rad/s", "actual speed of rotor 3 (-x_B, CCW in the + layout)"},
+      {"Omega4", "rad/s", "actual speed of rotor 4 (+y_B, CW in the + layout)"},
       {"d_x", "m/s^2", "true lumped disturbance, x channel"},
       {"d_y", "m/s^2", "true lumped disturbance, y channel"},
       {"d_z", "m/s^2", "true lumped disturbance, z channel"},
@@ -63,6 +63,15 @@ const std::array<LogColumnInfo, kLogColumnCount>& LogColumnTable() {
       {"gps_y", "m", "last delivered GPS fix, world y"},
       {"gps_z", "m", "last delivered GPS fix, world z"},
       {"saturated", "1", "1 when the mixer clipped a rotor on the last inner tick, else 0"},
+      {"aero_fx", "N", "aerodynamic force (drag, rotor drag, translational lift), body x"},
+      {"aero_fy", "N", "aerodynamic force, body y"},
+      {"aero_fz", "N", "aerodynamic force, body z"},
+      {"aero_mx", "N*m", "aerodynamic moment about the centre of mass, body x"},
+      {"aero_my", "N*m", "aerodynamic moment, body y"},
+      {"aero_mz", "N*m", "aerodynamic moment, body z"},
+      {"ground_effect", "1", "mean ground-effect thrust factor of the four rotors (1 = none)"},
+      {"battery_voltage", "V", "battery terminal voltage (nan without a battery)"},
+      {"battery_soc", "1", "battery state of charge in [0, 1] (nan without a battery)"},
   }};
   return kTable;
 }
@@ -71,7 +80,7 @@ void SimLog::Reserve(std::size_t capacity_rows) {
   capacity_ = capacity_rows;
   stride_ = (capacity_rows + kBlockRows - 1) / kBlockRows * kBlockRows;
   // Reuses the storage as it is when the size is unchanged (an experiment worker's next run):
-  // faulting in fresh pages, or even refilling them (42 MB for a 100-s run at 1 kHz), costs more
+  // faulting in fresh pages, or even refilling them (50 MB for a 100-s run at 1 kHz), costs more
   // than the scoring of the run. Rows past rows() are never read, and the simulator sets every
   // column of every row it begins.
   const std::size_t size = stride_ * kLogColumnCount;

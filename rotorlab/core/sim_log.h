@@ -4,11 +4,11 @@
 // units; docs/log-format.md lists the same table (a test keeps them in step).
 //
 // Rows can be written one at a time (BeginRow, Set) or a block at a time (AppendRows). The
-// simulator uses blocks: a row touches one cache line in each of the 53 columns, and a 100-s log
-// at 1 kHz is 42 MB, so writing it row by row made the memory system read every line before
-// writing it, several milliseconds of a 60-ms run (issue 8). A block of kBlockRows rows fills one
-// whole 64-byte line per column, which is written without being read (non-temporal stores on
-// x86-64).
+// simulator uses blocks: a row touches one cache line in each of the 62 columns, and a 100-s log
+// at 1 kHz is 50 MB (42 MB before issue 19 added 9 columns), so writing it row by row made the
+// memory system read every line before writing it, several milliseconds of a 60-ms run (issue 8). A
+// block of kBlockRows rows fills one whole 64-byte line per column, which is written without being
+// read (non-temporal stores on x86-64).
 
 #include <array>
 #include <cstddef>
@@ -73,6 +73,15 @@ enum class LogColumn : int {
   kGpsY,
   kGpsZ,
   kSaturated,
+  kAeroFx,
+  kAeroFy,
+  kAeroFz,
+  kAeroMx,
+  kAeroMy,
+  kAeroMz,
+  kGroundEffect,
+  kBatteryVoltage,
+  kBatterySoc,
   kCount
 };
 

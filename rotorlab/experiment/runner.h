@@ -30,7 +30,9 @@ struct RunRecord {
   ControllerTiming timing;
   double wall_time_s = 0.0;
 
-  bool diverged() const { return exit == SimExit::kDiverged; }
+  // Ended before the horizon (diverged, or the battery emptied): its metrics describe a truncated
+  // log, so statistics count it as a failure.
+  bool diverged() const { return exit == SimExit::kDiverged || exit == SimExit::kBatteryEmpty; }
 };
 
 // One run: simulate into `log` and score it (experiment/run_scoring.h).

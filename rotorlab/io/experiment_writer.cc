@@ -109,7 +109,8 @@ std::uint64_t GetUnsigned(const json& object, std::string_view key, std::string_
 }
 
 SimExit ParseExit(const std::string& name) {
-  for (const SimExit e : {SimExit::kRunning, SimExit::kCompleted, SimExit::kDiverged}) {
+  for (const SimExit e :
+       {SimExit::kRunning, SimExit::kCompleted, SimExit::kDiverged, SimExit::kBatteryEmpty}) {
     if (name == SimExitName(e)) return e;
   }
   Fail(fmt::format("unknown exit_status '{}'", name));

@@ -19,6 +19,8 @@ const char* SimExitName(SimExit exit) {
       return "completed";
     case SimExit::kDiverged:
       return "diverged";
+    case SimExit::kBatteryEmpty:
+      return "battery_empty";
   }
   return "unknown";
 }
@@ -58,11 +60,20 @@ std::size_t LogCapacity(const ScenarioParams& scenario) {
 }
 
 Simulation::Simulation(const ScenarioParams& scenario, Controller& controller)
+    : Simulation(scenario, &controller, nullptr) {}
+
+Simulation::Simulation(const ScenarioParams& scenario, const RotorCommandSchedule& commands)
+    : Simulation(scenario, nullptr, &commands) {}
+
+Simulation::Simulation(const ScenarioParams& scenario, Controller* controller,
+                       const RotorCommandSchedule* commands)
     : scenario_(scenario),
       controller_(controller),
+      commands_(commands),
       controller_model_(MakeControllerContext(scenario).model),
       resolved_(ResolveEstimation(scenario)),
-      plant_(scenario.airframe, ResolvedPlantOptions(scenario)),
+      plant_(scenario.airframe, ResolvedPlantOptions(scenario), scenario.aero,
+             scenario.ground_effect),
       mixer_(controller_model_),
       sensors_(scenario.sensors, MakeSensorRates(scenario.rates)),
       estimator_(scenario.estimation.position_estimator, 0.0),
@@ -78,7 +89,11 @@ Simulation::Simulation(const ScenarioParams& scenario, Controller& controller)
       log_every_(scenario.rates.log_every()),
       motor_decay_(controller_model_.motor_time_constant_s > 0.0
                        ? std::exp(-inner_dt_ / controller_model_.motor_time_constant_s)
-                       : 0.0) {
+                       : 0.0),
+      battery_(scenario.battery),
+      battery_on_(scenario.battery.enabled),
+      max_rotor_speed_(scenario.airframe.max_rotor_speed()),
+      min_rotor_speed_(scenario.airframe.min_rotor_speed()) {
   for (std::size_t i = 0; i < scenario.disturbances.size(); ++i) {
     auto d = MakeDisturbance(scenario.disturbances[i], scenario.airframe, static_cast<int>(i));
     if (d) disturbances_.push_back(std::move(d));
@@ -97,7 +112,9 @@ void Simulation::Reset() {
   sensors_.Reset(scenario_.seed);
   estimator_.Reset(0.0);
   observers_.Reset();
-  controller_.Reset();
+  if (controller_ != nullptr) controller_->Reset();
+  battery_.Reset();
+  replay_row_ = 0;
 
   x_ = plant_.HoverState();
   const auto& ic = scenario_.initial;
@@ -275,6 +292,16 @@ void Simulation::LogRow(SimLog& log, double t, const StateVector& xdot, const Eu
   row.Set(LogColumn::kGpsY, gps.y());
   row.Set(LogColumn::kGpsZ, gps.z());
   row.Set(LogColumn::kSaturated, mix_.saturated ? 1.0 : 0.0);
+  const PlantAeroOutputs aero = plant_.CalcAeroOutputs(x_, input_, trig);
+  row.Set(LogColumn::kAeroFx, aero.force_B.x());
+  row.Set(LogColumn::kAeroFy, aero.force_B.y());
+  row.Set(LogColumn::kAeroFz, aero.force_B.z());
+  row.Set(LogColumn::kAeroMx, aero.moment_B.x());
+  row.Set(LogColumn::kAeroMy, aero.moment_B.y());
+  row.Set(LogColumn::kAeroMz, aero.moment_B.z());
+  row.Set(LogColumn::kGroundEffect, aero.ground_effect_factor);
+  row.Set(LogColumn::kBatteryVoltage, battery_on_ ? battery_.state().voltage_V : kNaN);
+  row.Set(LogColumn::kBatterySoc, battery_on_ ? battery_.state().soc : kNaN);
   if (++staged_rows_ == staged_.size()) AppendStagedRows(log);
 }
 
@@ -327,44 +354,50 @@ bool Simulation::Step(SimLog& log) {
     RunOuterEstimation(t, f_B_true, lidar_z);
   }
 
+  // A replay's rotor command for this step comes from the schedule.
+  if (commands_ != nullptr) ApplyReplayCommand(t);
+
   // 4. Attitude observer, controller, mixer and motor model on inner ticks.
   if (inner_tick) {
     RunAttitudeObserver();
     ref_ = trajectory_->Sample(t);
-    ControlInput& in = control_input_;
-    in.t = t;
-    in.outer_tick = outer_tick;
-    if (truth) {
-      in.state.p_W = Position(x_);
-      in.state.v_W = Velocity(x_);
-    } else if (estimator_.initialized()) {
-      in.state.p_W = estimator_.p_W();
-      in.state.v_W = estimator_.v_W();
-    } else {
-      in.state.p_W = launch_p_W_;
-      in.state.v_W = launch_v_W_;
-    }
-    in.state.euler = euler_seen_;
-    in.state.w_B = w_seen_B_;
-    in.ref = ref_;
-    in.dhat = observers_.estimate();
-    in.dhat_error_bound = observers_.ErrorBound();
+    if (controller_ != nullptr) {
+      ControlInput& in = control_input_;
+      in.t = t;
+      in.outer_tick = outer_tick;
+      if (truth) {
+        in.state.p_W = Position(x_);
+        in.state.v_W = Velocity(x_);
+      } else if (estimator_.initialized()) {
+        in.state.p_W = estimator_.p_W();
+        in.state.v_W = estimator_.v_W();
+      } else {
+        in.state.p_W = launch_p_W_;
+        in.state.v_W = launch_v_W_;
+      }
+      in.state.euler = euler_seen_;
+      in.state.w_B = w_seen_B_;
+      in.ref = ref_;
+      in.dhat = observers_.estimate();
+      in.dhat_error_bound = observers_.ErrorBound();
 
-    const auto start = std::chrono::steady_clock::now();
-    const Command cmd = controller_.Compute(in);
-    const auto stop = std::chrono::steady_clock::now();
-    if (compute_calls_++ >= ControllerTiming::kWarmupCalls &&
-        timed_calls_ < static_cast<std::int64_t>(controller_ns_.size())) {
-      controller_ns_[static_cast<std::size_t>(timed_calls_++)] =
-          std::chrono::duration<double, std::nano>(stop - start).count();
-    }
+      const auto start = std::chrono::steady_clock::now();
+      const Command cmd = controller_->Compute(in);
+      const auto stop = std::chrono::steady_clock::now();
+      if (compute_calls_++ >= ControllerTiming::kWarmupCalls &&
+          timed_calls_ < static_cast<std::int64_t>(controller_ns_.size())) {
+        controller_ns_[static_cast<std::size_t>(timed_calls_++)] =
+            std::chrono::duration<double, std::nano>(stop - start).count();
+      }
 
-    mix_ = mixer_.Mix(cmd);
-    input_.rotor_speed_cmd = mix_.rotor_speed_cmd;
+      mix_ = mixer_.Mix(cmd);
+      input_.rotor_speed_cmd = mix_.rotor_speed_cmd;
+    }
     UpdateMotorModel();
     ++inner_ticks_;
     if (mix_.saturated) ++saturated_ticks_;
   }
+  if (battery_on_) ApplyBattery();
   ApplyInstantRotors(plant_, x_, input_);
   // The derivative at t_n with this step's inputs: the log's d_* and the accelerometer average use
   // it, and it is RK4's first stage. The three share one evaluation of the attitude's sin and cos.
@@ -385,11 +418,11 @@ bool Simulation::Step(SimLog& log) {
   }
   const DivergenceReason reason = CheckDivergence(next);
   if (reason != DivergenceReason::kNone) {
-    FlushLog(log);
-    status_.exit = SimExit::kDiverged;
-    status_.reason = reason;
-    status_.end_time_s = t;
-    status_.steps = n_;
+    Finish(SimExit::kDiverged, reason, t, log);
+    return false;
+  }
+  if (battery_on_ && !battery_.Drain(h_)) {
+    Finish(SimExit::kBatteryEmpty, DivergenceReason::kNone, t, log);
     return false;
   }
   x_ = next;
@@ -398,6 +431,36 @@ bool Simulation::Step(SimLog& log) {
   if (++outer_phase_ == outer_every_) outer_phase_ = 0;
   if (++log_phase_ == log_every_) log_phase_ = 0;
   return true;
+}
+
+void Simulation::Finish(SimExit exit, DivergenceReason reason, double t, SimLog& log) {
+  FlushLog(log);
+  status_.exit = exit;
+  status_.reason = reason;
+  status_.end_time_s = t;
+  status_.steps = n_;
+}
+
+void Simulation::ApplyReplayCommand(double t) {
+  const RotorCommandSchedule& c = *commands_;
+  const double tol = RotorCommandSchedule::kTimeTolerance * h_;
+  while (replay_row_ + 1 < c.size() && c.t_s[replay_row_ + 1] <= t + tol) ++replay_row_;
+  const Vec4& cmd = c.command_radps[replay_row_];
+  const Vec4 clipped = cmd.cwiseMax(min_rotor_speed_).cwiseMin(max_rotor_speed_);
+  mix_.rotor_speed_cmd = clipped;
+  mix_.rotor_thrust_N = scenario_.airframe.thrust_coeff * clipped.cwiseAbs2();
+  mix_.achieved = mixer_.Forward(clipped);
+  mix_.saturated = clipped != cmd;
+  input_.rotor_speed_cmd = clipped;
+}
+
+void Simulation::ApplyBattery() {
+  const Vec4 omega = RotorSpeed(x_);
+  const Vec4 w_eff = input_.effects.rotor_effectiveness.cwiseProduct(omega.cwiseAbs2());
+  // Shaft power sum Q_i |Omega_i| with Q_i = eta_i K_d Omega_i^2.
+  battery_.Load(scenario_.airframe.drag_coeff * w_eff.dot(omega.cwiseAbs()));
+  input_.rotor_speed_cmd =
+      mix_.rotor_speed_cmd.cwiseMin(max_rotor_speed_ * battery_.SpeedLimitFactor());
 }
 
 SimResult Simulate(const ScenarioParams& scenario, Controller& controller, SimLog& log) {
@@ -428,6 +491,24 @@ SimResult Simulate(const ScenarioParams& scenario, Controller& controller, SimLo
     result.controller_timing.mean_us = sum / static_cast<double>(n) / 1000.0;
     result.controller_timing.p99_us = times[k] / 1000.0;
   }
+  return result;
+}
+
+SimResult Replay(const ScenarioParams& scenario, const RotorCommandSchedule& commands,
+                 SimLog& log) {
+  log.Reserve(LogCapacity(scenario));
+  Simulation sim(scenario, commands);
+  const auto start = std::chrono::steady_clock::now();
+  while (sim.Step(log)) {
+  }
+  const auto stop = std::chrono::steady_clock::now();
+  SimResult result;
+  result.status = sim.status();
+  result.wall_time_s = std::chrono::duration<double>(stop - start).count();
+  result.real_time_factor =
+      result.wall_time_s > 0.0 ? result.status.end_time_s / result.wall_time_s : 0.0;
+  result.inner_ticks = sim.inner_ticks();
+  result.saturated_ticks = sim.saturated_ticks();
   return result;
 }
 

@@ -16,9 +16,15 @@
 // controller sees their output or the truth. With the estimator as state source the controller
 // sees p̂, v̂ (PE), η̃ (AHRS) and ω̃ (gyro); before the PE's first fix (GPS latency or an outage at
 // take-off) it sees the launch position and velocity of the initial condition.
-// After each step the state is checked for divergence (spec §2.3); a diverged run stops with the
-// reason and time and never logs a non-finite state. Everything is allocated in the constructor:
-// Step() allocates nothing and does no I/O.
+// With a battery (scenario `battery`), every step loads it with the rotors' shaft power at t_n,
+// caps the rotor commands at the speed limit its terminal voltage allows, and after the step draws
+// its current; a run whose charge reaches zero ends with exit battery_empty. A replay (the
+// constructor with a RotorCommandSchedule) has no controller and no mixer: the rotor commands come
+// from the schedule on every physics step (clipped to the airframe's rotor-speed limits), Û and the
+// logged U1..U4 are the nominal rotor map of them; the sensors, the estimator and the observer run
+// as usual. After each step the state is checked for divergence (spec §2.3); a diverged run stops
+// with the reason and time and never logs a non-finite state. Everything is allocated in the
+// constructor: Step() allocates nothing and does no I/O.
 
 #include <array>
 #include <cstdint>
@@ -31,17 +37,20 @@
 #include "rotorlab/core/sim_log.h"
 #include "rotorlab/core/state.h"
 #include "rotorlab/disturbance/disturbance.h"
+#include "rotorlab/dynamics/battery.h"
 #include "rotorlab/dynamics/mixer.h"
 #include "rotorlab/dynamics/plant.h"
 #include "rotorlab/estimation/disturbance_observer_bank.h"
 #include "rotorlab/estimation/position_estimator.h"
 #include "rotorlab/sensors/sensor_suite.h"
+#include "rotorlab/sim/replay.h"
 #include "rotorlab/sim/scenario.h"
 #include "rotorlab/trajectory/trajectory.h"
 
 namespace rotorlab {
 
-enum class SimExit { kRunning, kCompleted, kDiverged };
+// kBatteryEmpty: the battery's charge reached zero before the horizon.
+enum class SimExit { kRunning, kCompleted, kDiverged, kBatteryEmpty };
 const char* SimExitName(SimExit exit);
 
 struct SimStatus {
@@ -77,6 +86,10 @@ class Simulation {
   // Validates nothing: call scenario.Validate() first (the config layer does). Builds the plant,
   // mixer, trajectory and disturbances and resets to t = 0.
   Simulation(const ScenarioParams& scenario, Controller& controller);
+  // Open loop: the scenario's plant flown with `commands` (kept by reference: it must outlive the
+  // simulation); the scenario's controller is not used. The schedule must cover [0, horizon]
+  // (config/command_reader.h checks it).
+  Simulation(const ScenarioParams& scenario, const RotorCommandSchedule& commands);
 
   // Back to t = 0: initial condition, disturbances reseeded, controller reset.
   void Reset();
@@ -105,8 +118,17 @@ class Simulation {
   // What the controller saw on the last inner tick, and the applied input Û of the motor model.
   const ControlInput& last_control_input() const { return control_input_; }
   const Command& applied_input_estimate() const { return applied_hat_; }
+  // The battery after the last step (nullptr without one).
+  const Battery* battery() const { return battery_on_ ? &battery_ : nullptr; }
 
  private:
+  Simulation(const ScenarioParams& scenario, Controller* controller,
+             const RotorCommandSchedule* commands);
+  // The replayed command of step n_ (advances replay_row_).
+  void ApplyReplayCommand(double t);
+  // Loads the battery with the rotors' shaft power at t_n and caps the rotor command at its limit.
+  void ApplyBattery();
+  void Finish(SimExit exit, DivergenceReason reason, double t, SimLog& log);
   // `trig` is CalcEulerTrig of the current state's angles.
   void LogRow(SimLog& log, double t, const StateVector& xdot, const EulerTrig& trig);
   void AppendStagedRows(SimLog& log);
@@ -118,7 +140,8 @@ class Simulation {
   void UpdateMotorModel();
 
   ScenarioParams scenario_;
-  Controller& controller_;
+  Controller* controller_;                // null in a replay
+  const RotorCommandSchedule* commands_;  // null in a closed loop
   QuadrotorParams controller_model_;
   ResolvedEstimation resolved_;
   QuadrotorPlant plant_;
@@ -134,6 +157,10 @@ class Simulation {
   std::int64_t total_steps_;
   int inner_every_, outer_every_, log_every_;
   double motor_decay_;  // e^{-inner_dt/τ_m} of the controller-side motor model
+  Battery battery_;
+  bool battery_on_;
+  double max_rotor_speed_, min_rotor_speed_;  // the airframe's limits (battery, replay)
+  std::size_t replay_row_ = 0;
 
   StateVector x_;
   PlantInput input_;
@@ -175,5 +202,7 @@ std::unique_ptr<Controller> MakeScenarioController(const ScenarioParams& scenari
 
 // Runs the whole scenario into `log` (reserved here) and measures wall time and controller cost.
 SimResult Simulate(const ScenarioParams& scenario, Controller& controller, SimLog& log);
+// The same, open loop: the scenario's plant flown with `commands` (no controller).
+SimResult Replay(const ScenarioParams& scenario, const RotorCommandSchedule& commands, SimLog& log);
 
 }  // namespace rotorlab

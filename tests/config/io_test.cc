@@ -147,7 +147,8 @@ const std::string kHeader =
     "t,x,y,z,vx,vy,vz,phi,theta,psi,p,q,r,x_ref,y_ref,z_ref,vx_ref,vy_ref,vz_ref,"
     "ax_ref,ay_ref,az_ref,psi_ref,U1,U2,U3,U4,Omega1,Omega2,Omega3,Omega4,"
     "d_x,d_y,d_z,d_phi,d_theta,d_psi,dhat_x,dhat_y,dhat_z,dhat_phi,dhat_theta,dhat_psi,"
-    "x_hat,y_hat,z_hat,vx_hat,vy_hat,vz_hat,gps_x,gps_y,gps_z,saturated\n";
+    "x_hat,y_hat,z_hat,vx_hat,vy_hat,vz_hat,gps_x,gps_y,gps_z,saturated,"
+    "aero_fx,aero_fy,aero_fz,aero_mx,aero_my,aero_mz,ground_effect,battery_voltage,battery_soc\n";
 
 // Splits one CSV line into fields.
 std::vector<std::string> Fields(const std::string& line) {
@@ -191,9 +192,11 @@ TEST(LogCsv, HeaderAndRowsExact) {
       kHeader +
       "0,0.25,0.5,0.75,1,1.25,1.5,1.75,2,2.25,2.5,2.75,3,3.25,3.5,3.75,4,4.25,4.5,4.75,5,5.25,"
       "5.5,5.75,6,6.25,6.5,6.75,7,7.25,7.5,7.75,8,8.25,8.5,8.75,9,9.25,9.5,9.75,10,10.25,10.5,"
-      "10.75,11,11.25,11.5,11.75,12,12.25,12.5,12.75,13\n"
+      "10.75,11,11.25,11.5,11.75,12,12.25,12.5,12.75,13,13.25,13.5,13.75,14,14.25,14.5,14.75,"
+      "15,15.25\n"
       "0.001,0.1,-0,0.3333333333333333,1e-300,25000000000,-123.456,nan,5e-324,"
-      "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,1\n";
+      "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,1,"
+      "0,0,0,0,0,0,0,0,0\n";
   EXPECT_EQ(out.str(), expected);
 }
 

@@ -230,5 +230,39 @@ TEST(NoAllocation, FullStackWithOutageLatencyLidarAndAdaptation) {
   EXPECT_LE(run.adapted_steps, 22000);
   ExpectGainsInRange(*controller);
 }
+TEST(NoAllocation, AeroGroundEffectBatteryAndAnyLayout) {
+  ScenarioParams s;
+  s.horizon_s = 6.0;
+  s.airframe = HummingbirdAirframe();
+  s.aero.enabled = true;
+  s.ground_effect.enabled = true;
+  s.battery.enabled = true;
+  WindParams wind;
+  wind.start_s = 1.0;
+  wind.drag_coeff_Nspm.setZero();
+  wind.turbulence = TurbulenceModel::kDryden;
+  s.disturbances = {wind};
+  ExpectNoAllocationInSteps(s);
+}
+
+TEST(NoAllocation, Replay) {
+  ScenarioParams s;
+  s.horizon_s = 3.0;
+  RotorCommandSchedule c;
+  for (int k = 0; k <= 3000; ++k) {
+    c.t_s.push_back(0.001 * k);
+    c.command_radps.push_back(Vec4::Constant(s.airframe.hover_rotor_speed() * (1.0 + 1e-4 * k)));
+  }
+  Simulation sim(s, c);
+  SimLog log(LogCapacity(s));
+  for (int i = 0; i < 200 && sim.Step(log); ++i) {
+  }
+  testing::StartCountingAllocations();
+  while (sim.Step(log)) {
+  }
+  EXPECT_EQ(testing::StopCountingAllocations(), 0) << "heap allocations inside a replay's Step()";
+  EXPECT_EQ(sim.status().exit, SimExit::kCompleted);
+}
+
 }  // namespace
 }  // namespace rotorlab

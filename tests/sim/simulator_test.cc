@@ -139,7 +139,10 @@ TEST(Simulator, DivergenceEndsTheRunWithAReasonAndNoGarbage) {
   EXPECT_NE(r.status.reason, DivergenceReason::kNone);
   EXPECT_LT(r.status.end_time_s, 20.0);
   for (std::size_t c = 0; c < kLogColumnCount; ++c) {
-    for (double v : log.column(static_cast<LogColumn>(c))) ASSERT_TRUE(std::isfinite(v));
+    const auto column = static_cast<LogColumn>(c);
+    // Without a battery its two columns are nan by definition (docs/log-format.md).
+    if (column == LogColumn::kBatteryVoltage || column == LogColumn::kBatterySoc) continue;
+    for (double v : log.column(column)) ASSERT_TRUE(std::isfinite(v));
   }
   EXPECT_NEAR(log.at(log.rows() - 1, LogColumn::kT), r.status.end_time_s, 1e-9);
 }
@@ -186,6 +189,143 @@ TEST(Simulator, ControllerTimingIsMeasured) {
   EXPECT_GT(r.controller_timing.mean_us, 0.0);
   EXPECT_GE(r.controller_timing.p99_us, 0.0);
   EXPECT_TRUE(std::isfinite(r.real_time_factor));
+}
+
+// ---------------------------------------------------------------- issue 19
+
+// Every controller flies every rotor layout: each returns U1 and body torques, the mixer maps them
+// through the layout's allocation.
+TEST(Simulator, EveryControllerFliesEveryLayout) {
+  QuadrotorParams x = PaperAirframe();
+  x.rotor_layout = RotorLayout::kX;
+  x.rotor_directions = Vec4(1, -1, 1, -1);
+  QuadrotorParams skewed = PaperAirframe();
+  skewed.rotor_layout = RotorLayout::kExplicit;
+  skewed.rotor_positions_m << 0.22, 0.08, 0.0,  //
+      0.05, -0.26, 0.01,                        //
+      -0.24, -0.05, 0.0,                        //
+      -0.02, 0.21, -0.01;
+  for (const auto& entry : ControllerRegistry()) {
+    for (const QuadrotorParams& airframe : {x, skewed}) {
+      SCOPED_TRACE(std::string(entry.name) + " " +
+                   std::string(RotorLayoutName(airframe.rotor_layout)));
+      ScenarioParams s;
+      s.estimation.state_source = StateSource::kTruth;
+      s.horizon_s = 15.0;
+      s.airframe = airframe;
+      s.trajectory = HoverParams{};
+      s.controller = entry.defaults;
+      ASSERT_TRUE(s.Validate().empty()) << FormatIssue(s.Validate().front());
+      SimResult r;
+      const SimLog log = RunScenario(s, &r);
+      ASSERT_EQ(r.status.exit, SimExit::kCompleted);
+      const std::size_t k = log.rows() - 1;
+      const Vec3 p(log.at(k, LogColumn::kX), log.at(k, LogColumn::kY), log.at(k, LogColumn::kZ));
+      EXPECT_LT((p - Vec3(1, 0, 1)).norm(), 0.05) << "final position " << p.transpose();
+    }
+  }
+}
+
+ScenarioParams BatteryHover() {
+  ScenarioParams s;
+  s.estimation.state_source = StateSource::kTruth;
+  s.horizon_s = 20.0;
+  s.trajectory = HoverParams{};
+  s.battery.enabled = true;
+  return s;
+}
+
+TEST(Simulator, BatteryIsLoggedAndSagsUnderLoad) {
+  const ScenarioParams s = BatteryHover();
+  SimResult r;
+  const SimLog log = RunScenario(s, &r);
+  ASSERT_EQ(r.status.exit, SimExit::kCompleted);
+  const std::size_t k = log.rows() - 1;
+  const Battery reference(s.battery);
+  const double soc = log.at(k, LogColumn::kBatterySoc);
+  EXPECT_LT(soc, 1.0);
+  EXPECT_GT(soc, 0.9);
+  EXPECT_LT(log.at(k, LogColumn::kBatteryVoltage), reference.OpenCircuitVoltage(soc));
+  EXPECT_GT(log.at(k, LogColumn::kBatteryVoltage), 0.9 * reference.OpenCircuitVoltage(soc));
+  for (std::size_t i = 1; i < log.rows(); ++i) {
+    ASSERT_LE(log.at(i, LogColumn::kBatterySoc), log.at(i - 1, LogColumn::kBatterySoc));
+  }
+  // Hover draws P = 4 K_d Omega_h^3 / efficiency; the charge used is its integral over V.
+  const double omega = s.airframe.hover_rotor_speed();
+  const double p = 4.0 * s.airframe.drag_coeff * omega * omega * omega / s.battery.efficiency;
+  const double used = (1.0 - soc) * s.battery.capacity_mAh * 3.6;
+  const double expected = p / log.at(k, LogColumn::kBatteryVoltage) * s.horizon_s;
+  EXPECT_NEAR(used, expected, 0.05 * expected);
+}
+
+TEST(Simulator, AnEmptyBatteryEndsTheRun) {
+  ScenarioParams s = BatteryHover();
+  s.battery.capacity_mAh = 10.0;  // about 2.5 s of hover at 15 A
+  SimResult r;
+  const SimLog log = RunScenario(s, &r);
+  EXPECT_EQ(r.status.exit, SimExit::kBatteryEmpty);
+  EXPECT_STREQ(SimExitName(r.status.exit), "battery_empty");
+  EXPECT_LT(r.status.end_time_s, 5.0);
+  EXPECT_GT(r.status.end_time_s, 1.0);
+  EXPECT_NEAR(log.at(log.rows() - 1, LogColumn::kT), r.status.end_time_s, 1e-9);
+  EXPECT_GT(log.at(log.rows() - 1, LogColumn::kBatterySoc), 0.0);
+}
+
+TEST(Simulator, VoltageSagCapsTheRotorSpeeds) {
+  // A pack whose resistance sags the voltage hard under load cannot give the airframe's top speed:
+  // with instant rotors every rotor stays at or below Omega_max V / V_full, and a hard climb sits
+  // on that limit.
+  ScenarioParams s = BatteryHover();
+  s.horizon_s = 3.0;
+  s.plant.motor_lag = false;
+  s.battery.internal_resistance_ohm = 3.0;
+  s.trajectory = HoverParams{Vec3(0, 0, 3)};  // climb hard: the mixer asks for the top speed
+  const SimLog log = RunScenario(s);
+  const double omega_max = s.airframe.max_rotor_speed();
+  const double v_full = s.battery.cell_count * s.battery.ocv_per_cell_V[10];
+  int on_limit = 0;
+  for (std::size_t i = 0; i < log.rows(); ++i) {
+    const double limit = omega_max * log.at(i, LogColumn::kBatteryVoltage) / v_full;
+    for (LogColumn c :
+         {LogColumn::kOmega1, LogColumn::kOmega2, LogColumn::kOmega3, LogColumn::kOmega4}) {
+      ASSERT_LE(log.at(i, c), limit * (1.0 + 1e-12)) << "t = " << log.at(i, LogColumn::kT);
+      on_limit += log.at(i, c) > limit * (1.0 - 1e-12);
+    }
+  }
+  EXPECT_GT(on_limit, 100);
+  EXPECT_LT(log.at(10, LogColumn::kBatteryVoltage), 0.9 * v_full);
+}
+
+TEST(Simulator, AeroOffLogsZerosAndNoBatteryLogsNan) {
+  const SimLog log = RunScenario(ShortHelix(1.0));
+  EXPECT_EQ(log.at(500, LogColumn::kAeroFx), 0.0);
+  EXPECT_EQ(log.at(500, LogColumn::kAeroMz), 0.0);
+  EXPECT_EQ(log.at(500, LogColumn::kGroundEffect), 1.0);
+  EXPECT_TRUE(std::isnan(log.at(500, LogColumn::kBatteryVoltage)));
+  EXPECT_TRUE(std::isnan(log.at(500, LogColumn::kBatterySoc)));
+}
+
+TEST(Simulator, ReplayFollowsTheSchedule) {
+  ScenarioParams s;
+  s.horizon_s = 0.05;
+  s.plant.motor_lag = false;
+  s.initial.position_m = Vec3(0, 0, 5);
+  RotorCommandSchedule c;
+  const double w = s.airframe.hover_rotor_speed();
+  c.t_s = {0.0, 0.02, 0.05};
+  c.command_radps = {Vec4::Constant(w), Vec4(w, 1e6, w, w), Vec4::Constant(w)};
+  SimLog log;
+  const SimResult r = Replay(s, c, log);
+  ASSERT_EQ(r.status.exit, SimExit::kCompleted);
+  ASSERT_EQ(log.rows(), 51u);
+  EXPECT_EQ(log.at(19, LogColumn::kOmega2), w);
+  // Row 2 is clipped to the airframe's limit, and counted as saturated.
+  EXPECT_EQ(log.at(20, LogColumn::kOmega2), s.airframe.max_rotor_speed());
+  EXPECT_EQ(log.at(20, LogColumn::kSaturated), 1.0);
+  EXPECT_EQ(log.at(19, LogColumn::kSaturated), 0.0);
+  EXPECT_GT(r.saturated_ticks, 0);
+  // Hover speeds at rest in still air: nothing moves until the step.
+  EXPECT_NEAR(log.at(19, LogColumn::kZ), 5.0, 1e-12);
 }
 
 }  // namespace
