@@ -28,7 +28,7 @@ target_include_directories(rotorlab_cli_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotorlab_cli_mpi PRIVATE rotorlab::experiment rotorlab::io MPI::MPI_CXX)
 rotorlab_target_defaults(rotorlab_cli_mpi)
 
-add_executable(rotorlab main.cc cmd_list.cc cmd_validate.cc cmd_simulate.cc cmd_analyze.cc
+add_executable(rotorlab main.cc cmd_list.cc cmd_validate.cc cmd_simulate.cc cmd_replay.cc cmd_analyze.cc
                         cmd_export_fll.cc cmd_run.cc cmd_sweep.cc cmd_merge.cc cmd_tune.cc
                         cmd_report.cc experiment_session.cc progress.cc cli_support.cc)
 # CLI11 (Debian's 2.1, header-only) costs ~10 s of compile per file that parses options, nearly all

@@ -20,6 +20,7 @@ inline constexpr int kExitBadInput = 2;
 void RegisterList(CLI::App& app, int& exit_code);
 void RegisterValidate(CLI::App& app, int& exit_code);
 void RegisterSimulate(CLI::App& app, int& exit_code);
+void RegisterReplay(CLI::App& app, int& exit_code);
 void RegisterAnalyze(CLI::App& app, int& exit_code);
 void RegisterExportFll(CLI::App& app, int& exit_code);
 void RegisterRun(CLI::App& app, int& exit_code);

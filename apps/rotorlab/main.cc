@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   rotorlab::cli::RegisterList(app, exit_code);
   rotorlab::cli::RegisterValidate(app, exit_code);
   rotorlab::cli::RegisterSimulate(app, exit_code);
+  rotorlab::cli::RegisterReplay(app, exit_code);
   rotorlab::cli::RegisterAnalyze(app, exit_code);
   rotorlab::cli::RegisterExportFll(app, exit_code);
   rotorlab::cli::RegisterRun(app, exit_code);

@@ -7,7 +7,8 @@
 # fails when a file in scenarios/ or experiments/ is missing here. The embedding sorts each list,
 # because BuiltinScenarios() promises name order.
 set(ROTORLAB_BUILTIN_SCENARIOS
-    s0-nominal s1-paper s1-strong s2-wind s3-payload s4-rotor-loss s5-circle s6-diamond s7-step)
+    s0-nominal s1-paper s1-strong s2-wind s3-payload s4-rotor-loss s5-circle s6-diamond s7-step
+    s8-hummingbird-wind s9-crazyflie-circle xcheck-hummingbird-wind)
 set(ROTORLAB_BUILTIN_EXPERIMENTS reproduce)
 
 # Raw string literals need no escaping; a file that contains the closing sequence is refused
@@ -49,7 +50,8 @@ _rotorlab_embed_yaml(ROTORLAB_BUILTIN_EXPERIMENT_ENTRIES experiments ${ROTORLAB_
 configure_file(builtin.cc.in "${CMAKE_CURRENT_BINARY_DIR}/builtin.cc" @ONLY)
 
 rotorlab_add_module(config
-  SOURCES config_error.cc experiment_reader.cc kinds.cc scenario_reader.cc scenario_writer.cc
+  SOURCES command_reader.cc config_error.cc experiment_reader.cc kinds.cc scenario_reader.cc
+          scenario_writer.cc
           "${CMAKE_CURRENT_BINARY_DIR}/builtin.cc"
   DEPS core dynamics trajectory disturbance control sim
   PUBLIC_LIBS yaml-cpp)
