@@ -81,3 +81,15 @@ studies:
       - {label: se3-do, controller: se3, set: [estimation.observer.kind=eso]}
       - {label: stsmc-do, controller: stsmc, set: [estimation.observer.kind=eso]}
       - dlsdf
+
+  # Issue 19: a plant that makes its own disturbances. The fair comparison again, with the rotor
+  # and frame aerodynamics on (frame drag, rotor drag and induced inflow, translational lift; the
+  # paper airframe's coefficients are the Hummingbird's scaled to it, docs/conventions.md): does
+  # the paper's ordering survive drag that grows with the helix's own speed? The disturbance and
+  # sensor noise are S1's (the same seeds, the same streams), so the groups pair with
+  # paper-comparison's.
+  - name: aerodynamics
+    title: "S1 with the plant's aerodynamics on: frame drag, rotor drag, translational lift (issue 19)"
+    scenarios:
+      - {builtin: s1-paper, label: s1-aero, set: [name=s1-aero, aero.enabled=true]}
+    controllers: [smc, fsmc, dlsdf]

@@ -557,9 +557,10 @@ TEST(ReproduceExperiment, LoadsWithTheStudiesOfTheSpec) {
 
   std::vector<std::string> names;
   for (const auto& study : plan.studies) names.push_back(study.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"paper-comparison", "paper-mode", "trajectories",
-                                             "transient", "robustness", "ablations", "baselines"}));
-  // Groups: 3 + (3 - dlsdf shared) + 2x3 + 3 + 4x3 + (7 - dlsdf) + (10 - dlsdf).
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"paper-comparison", "paper-mode", "trajectories", "transient",
+                                      "robustness", "ablations", "baselines", "aerodynamics"}));
+  // Groups: 3 + (3 - dlsdf shared) + 2x3 + 3 + 4x3 + (7 - dlsdf) + (10 - dlsdf) + 3.
   std::set<std::pair<std::string, std::string>> implied;
   std::size_t listed = 0;
   for (const auto& study : plan.studies) {
@@ -570,8 +571,8 @@ TEST(ReproduceExperiment, LoadsWithTheStudiesOfTheSpec) {
     }
     listed += study.groups.size();
   }
-  EXPECT_EQ(implied.size(), 41u);
-  EXPECT_EQ(listed, 44u);  // S1 x dlsdf is listed by four studies
+  EXPECT_EQ(implied.size(), 44u);
+  EXPECT_EQ(listed, 47u);  // S1 x dlsdf is listed by four studies
   EXPECT_EQ(plan.groups.size(), implied.size());
   ASSERT_EQ(plan.runs.size(), plan.groups.size() * 10);
 
