@@ -270,6 +270,11 @@ int main(int argc, char** argv) {
   std::vector<Row> micro = {
       {"BM_PlantRk4Step", "plant RK4 step (truth model, motor lag)", Goal::kMaxTimeNs, 150.0, ""},
       {"BM_PlantDerivatives", "plant derivatives (one of RK4's four)", Goal::kNone, 0.0, ""},
+      {"BM_PlantRk4StepXLayout", "plant RK4 step, general rotor model (x layout)", Goal::kNone, 0.0,
+       ""},
+      {"BM_PlantRk4StepAero", "plant RK4 step, aerodynamics on (3 m/s wind)", Goal::kNone, 0.0, ""},
+      {"BM_PlantRk4StepAeroGround", "plant RK4 step, aerodynamics and ground effect", Goal::kNone,
+       0.0, ""},
       {"BM_Mixer", "mixer", Goal::kNone, 0.0, ""},
       {"BM_Flc2", "FLC2 evaluation (7x7 table)", Goal::kMaxTimeNs, 15.0, ""},
       {"BM_Flc1", "FLC1 evaluation (signed distance)", Goal::kMaxTimeNs, 5.0, ""},
@@ -296,7 +301,7 @@ int main(int argc, char** argv) {
     runs.push_back({fmt::format("BM_S1Run/{}", name), fmt::format("S1 100-s run: {}", name),
                     target ? Goal::kMinRealTimeFactor : Goal::kNone, 2000.0, ""});
   }
-  runs.push_back({"BM_S1LogRefill", "log refill inside Simulate (42 MB)", Goal::kNone, 0.0, ""});
+  runs.push_back({"BM_S1LogRefill", "log refill inside Simulate (50 MB)", Goal::kNone, 0.0, ""});
   runs.push_back({"BM_S1RunScored/dlsdf", "S1 100-s run + ScoreRun: dlsdf", Goal::kNone, 0.0, ""});
   runs.push_back({"BM_S1Score/dlsdf", "ScoreRun alone: dlsdf", Goal::kNone, 0.0, ""});
   runs.push_back({"BM_S1StepAllocations", "heap allocations in the step after warm-up (all 8)",

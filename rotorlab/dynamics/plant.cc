@@ -103,6 +103,16 @@ StateVector QuadrotorPlant::CalcDerivatives(const StateVector& x, const PlantInp
   return plant_internal::GeneralDerivatives(*this, x, u, trig);
 }
 
+StateVector QuadrotorPlant::CalcDerivatives(const StateVector& x, const PlantInput& u,
+                                            const EulerTrig& trig,
+                                            PlantAeroOutputs& aero_out) const {
+  if (rotor_model_ == RotorModel::kPaper) {
+    aero_out = PlantAeroOutputs{};
+    return Derivatives(params_, options_, x, u, [&trig] { return trig; });
+  }
+  return plant_internal::GeneralDerivatives(*this, x, u, trig, &aero_out);
+}
+
 PlantAeroOutputs QuadrotorPlant::GeneralAeroOutputs(const StateVector& x, const PlantInput& u,
                                                     const EulerTrig& trig) const {
   return plant_internal::GeneralAeroOutputs(*this, x, u, trig);
@@ -145,11 +155,11 @@ void Rk4Stages(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u,
 }  // namespace
 
 void StepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h) {
-  const EulerTrig trig = CalcEulerTrig(Euler(x));
   if (plant.rotor_model() != RotorModel::kPaper) {
-    plant_internal::GeneralRk4Stages(plant, x, u, h, plant.CalcDerivatives(x, u, trig), trig);
+    plant_internal::GeneralStepRk4(plant, x, u, h);
     return;
   }
+  const EulerTrig trig = CalcEulerTrig(Euler(x));
   Rk4Stages(plant, x, u, h,
             Derivatives(plant.params(), plant.options(), x, u, [&trig] { return trig; }), trig);
 }

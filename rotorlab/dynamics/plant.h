@@ -108,6 +108,10 @@ class QuadrotorPlant {
   // shares it with the specific force and the logged disturbance of the same state.
   StateVector CalcDerivatives(const StateVector& x, const PlantInput& u,
                               const EulerTrig& trig) const;
+  // ... and what the aerodynamics and the ground add at x (CalcAeroOutputs), from the same
+  // evaluation: the simulator's logged rows take both.
+  StateVector CalcDerivatives(const StateVector& x, const PlantInput& u, const EulerTrig& trig,
+                              PlantAeroOutputs& aero_out) const;
 
   // Accelerometer specific force f_B = R^T (v' + g e3), from the state and its derivative.
   Vec3 CalcSpecificForceB(const StateVector& x, const StateVector& xdot) const;

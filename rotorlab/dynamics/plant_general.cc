@@ -134,15 +134,26 @@ decltype(auto) WithRotorModel(RotorModel model, Fn&& fn) {
 
 }  // namespace
 
-StateVector GeneralDerivatives(const QuadrotorPlant& plant, const StateVector& x,
-                               const PlantInput& u, const EulerTrig& trig) {
+// flatten: every call inside is inlined (without it GCC left Cross, RotationZYX, EulerTrigAfter
+// and Eigen's small assignments out of line here: 5184 instructions per aero step, 2200 with it).
+[[gnu::flatten]] StateVector GeneralDerivatives(const QuadrotorPlant& plant, const StateVector& x,
+                                                const PlantInput& u, const EulerTrig& trig,
+                                                PlantAeroOutputs* aero_out) {
+  if (aero_out != nullptr) {
+    *aero_out = PlantAeroOutputs{};
+    return WithRotorModel(plant.rotor_model(), [&](auto model) {
+      return Derivatives<decltype(model)::value>(
+          plant, x, u, [&trig] { return trig; }, aero_out);
+    });
+  }
   return WithRotorModel(plant.rotor_model(), [&](auto model) {
     return Derivatives<decltype(model)::value>(plant, x, u, [&trig] { return trig; });
   });
 }
 
-PlantAeroOutputs GeneralAeroOutputs(const QuadrotorPlant& plant, const StateVector& x,
-                                    const PlantInput& u, const EulerTrig& trig) {
+[[gnu::flatten]] PlantAeroOutputs GeneralAeroOutputs(const QuadrotorPlant& plant,
+                                                     const StateVector& x, const PlantInput& u,
+                                                     const EulerTrig& trig) {
   PlantAeroOutputs out;
   WithRotorModel(plant.rotor_model(), [&](auto model) {
     return Derivatives<decltype(model)::value>(
@@ -151,8 +162,9 @@ PlantAeroOutputs GeneralAeroOutputs(const QuadrotorPlant& plant, const StateVect
   return out;
 }
 
-void GeneralRk4Stages(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h,
-                      const StateVector& k1, const EulerTrig& trig) {
+[[gnu::flatten]] void GeneralRk4Stages(const QuadrotorPlant& plant, StateVector& x,
+                                       const PlantInput& u, double h, const StateVector& k1,
+                                       const EulerTrig& trig) {
   WithRotorModel(plant.rotor_model(), [&](auto model) {
     Rk4Stages(
         [&](const StateVector& y, auto get_trig) {
@@ -172,6 +184,17 @@ ChannelDisturbance GeneralChannelDisturbance(const StateVector& x, const StateVe
   const Vec3 tau_B(r.col(1).dot(f), -r.col(0).dot(f),
                    nominal.drag_coeff * nominal.rotor_directions.dot(w));
   return ChannelDisturbanceOf(x, xdot, nominal, trig, kt * w.sum(), tau_B);
+}
+
+[[gnu::flatten]] void GeneralStepRk4(const QuadrotorPlant& plant, StateVector& x,
+                                     const PlantInput& u, double h) {
+  WithRotorModel(plant.rotor_model(), [&](auto model) {
+    auto deriv = [&](const StateVector& y, auto get_trig) {
+      return Derivatives<decltype(model)::value>(plant, y, u, get_trig);
+    };
+    const EulerTrig trig = CalcEulerTrig(Euler(x));
+    Rk4Stages(deriv, x, h, deriv(x, [&trig] { return trig; }), trig);
+  });
 }
 
 }  // namespace rotorlab::plant_internal

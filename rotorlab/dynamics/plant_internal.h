@@ -81,11 +81,15 @@ ChannelDisturbance GeneralChannelDisturbance(const StateVector& x, const StateVe
                                              const QuadrotorParams& nominal, const EulerTrig& trig);
 
 // The general rotor model (plant_general.cc), for every RotorModel but kPaper.
+// aero_out, when not null, receives what the aerodynamics and the ground add.
 StateVector GeneralDerivatives(const QuadrotorPlant& plant, const StateVector& x,
-                               const PlantInput& u, const EulerTrig& trig);
+                               const PlantInput& u, const EulerTrig& trig,
+                               PlantAeroOutputs* aero_out = nullptr);
 PlantAeroOutputs GeneralAeroOutputs(const QuadrotorPlant& plant, const StateVector& x,
                                     const PlantInput& u, const EulerTrig& trig);
 void GeneralRk4Stages(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h,
                       const StateVector& k1, const EulerTrig& trig);
+// A whole step, the first stage included.
+void GeneralStepRk4(const QuadrotorPlant& plant, StateVector& x, const PlantInput& u, double h);
 
 }  // namespace rotorlab::plant_internal

@@ -92,6 +92,8 @@ Simulation::Simulation(const ScenarioParams& scenario, Controller* controller,
                        : 0.0),
       battery_(scenario.battery),
       battery_on_(scenario.battery.enabled),
+      aero_outputs_(plant_.rotor_model() != RotorModel::kPaper &&
+                    plant_.rotor_model() != RotorModel::kGeometry),
       max_rotor_speed_(scenario.airframe.max_rotor_speed()),
       min_rotor_speed_(scenario.airframe.min_rotor_speed()) {
   for (std::size_t i = 0; i < scenario.disturbances.size(); ++i) {
@@ -114,6 +116,7 @@ void Simulation::Reset() {
   observers_.Reset();
   if (controller_ != nullptr) controller_->Reset();
   battery_.Reset();
+  aero_ = PlantAeroOutputs{};
   replay_row_ = 0;
 
   x_ = plant_.HoverState();
@@ -225,7 +228,13 @@ void Simulation::UpdateMotorModel() {
   applied_hat_ = mixer_.Forward(rotor_speed_hat_);
 }
 
+StateVector Simulation::DerivativeForStep(const EulerTrig& trig, bool log_tick) {
+  if (log_tick && aero_outputs_) return plant_.CalcDerivatives(x_, input_, trig, aero_);
+  return plant_.CalcDerivatives(x_, input_, trig);
+}
+
 void Simulation::LogRow(SimLog& log, double t, const StateVector& xdot, const EulerTrig& trig) {
+  const PlantAeroOutputs& aero = aero_;
   if (log.rows() + staged_rows_ >= log.capacity()) return;
   LogRowValues& row = staged_[staged_rows_];
   const ChannelDisturbance d = CalcChannelDisturbance(x_, xdot, controller_model_, trig);
@@ -292,7 +301,6 @@ void Simulation::LogRow(SimLog& log, double t, const StateVector& xdot, const Eu
   row.Set(LogColumn::kGpsY, gps.y());
   row.Set(LogColumn::kGpsZ, gps.z());
   row.Set(LogColumn::kSaturated, mix_.saturated ? 1.0 : 0.0);
-  const PlantAeroOutputs aero = plant_.CalcAeroOutputs(x_, input_, trig);
   row.Set(LogColumn::kAeroFx, aero.force_B.x());
   row.Set(LogColumn::kAeroFy, aero.force_B.y());
   row.Set(LogColumn::kAeroFz, aero.force_B.z());
@@ -323,7 +331,7 @@ bool Simulation::Step(SimLog& log) {
     // Final sample at t = T with the inputs of the last step.
     if (log_phase_ == 0) {
       const EulerTrig trig = CalcEulerTrig(Euler(x_));
-      LogRow(log, t, plant_.CalcDerivatives(x_, input_, trig), trig);
+      LogRow(log, t, DerivativeForStep(trig, true), trig);
     }
     FlushLog(log);
     status_.exit = SimExit::kCompleted;
@@ -404,7 +412,8 @@ bool Simulation::Step(SimLog& log) {
   const EulerTrig trig = CalcEulerTrig(Euler(x_));
   // (A local, built in place: copying the returned vector into a member reloaded it at once, over
   // its still-pending stores.)
-  const StateVector xdot_start = plant_.CalcDerivatives(x_, input_, trig);
+  // On a log tick the same evaluation gives the logged aerodynamic force and moment.
+  const StateVector xdot_start = DerivativeForStep(trig, log_phase_ == 0);
 
   // 5. Log.
   if (log_phase_ == 0) LogRow(log, t, xdot_start, trig);

@@ -130,7 +130,12 @@ class Simulation {
   void ApplyBattery();
   void Finish(SimExit exit, DivergenceReason reason, double t, SimLog& log);
   // `trig` is CalcEulerTrig of the current state's angles.
+  // `trig` is CalcEulerTrig of the current state's angles; aero_ holds what the aerodynamics and
+  // the ground add at the state.
   void LogRow(SimLog& log, double t, const StateVector& xdot, const EulerTrig& trig);
+  // The derivative at the current state; on a log tick of a plant with aerodynamics or ground
+  // effect it also updates aero_ (one evaluation for both).
+  StateVector DerivativeForStep(const EulerTrig& trig, bool log_tick);
   void AppendStagedRows(SimLog& log);
   void RunOuterEstimation(double t, const Vec3& f_B_true, const std::optional<double>& lidar_z);
   // The specific force the accelerometer sees at an outer tick: the mean over the period just
@@ -159,6 +164,8 @@ class Simulation {
   double motor_decay_;  // e^{-inner_dt/τ_m} of the controller-side motor model
   Battery battery_;
   bool battery_on_;
+  bool aero_outputs_;      // the plant's aerodynamics or ground effect are on
+  PlantAeroOutputs aero_;  // their force, moment and factor at the last logged state
   double max_rotor_speed_, min_rotor_speed_;  // the airframe's limits (battery, replay)
   std::size_t replay_row_ = 0;
 
