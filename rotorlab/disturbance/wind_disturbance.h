@@ -5,8 +5,11 @@
 //   v_gust(t) = (A/2)(1 - cos(2 pi (t - t_g)/T_g)) g_hat  for t in [t_g, t_g + T_g), else 0,
 // with g_hat = gust_direction / |gust_direction|. The gust has its own window, independent of
 // start_s; the drag force is applied on every step where the mean wind is on (t >= start_s) or the
-// gust is active, and is zero otherwise (the plant itself has no drag, so a run without wind stays
-// the no-disturbance run). All values are evaluated at t_n and held over the step (spec §2.5).
+// gust is active, and is zero otherwise (without the plant's aerodynamics the plant has no drag of
+// its own, so a run without wind stays the no-disturbance run). The wind v_w is also added to
+// ExternalEffects::wind_W, the air the plant's aerodynamics see (scenario `aero`, issue 19): there
+// the linear drag is one simple way of letting the wind act, and drag_coeff = 0 leaves it to the
+// aerodynamics alone. All values are evaluated at t_n and held over the step (spec §2.5).
 //
 // Optional Dryden turbulence (dryden_turbulence.h), from start_s: components (u, v, w) in the
 // mean-wind frame, u along the horizontal direction of v_mean (x_W if that is below 1e-6 m/s),

@@ -13,9 +13,8 @@
 namespace rotorlab {
 namespace {
 
-void ExpectNoAllocationInSteps(const ScenarioParams& s) {
-  auto controller = MakeScenarioController(s);
-  Simulation sim(s, *controller);
+// Steps `sim` through its scenario, counting allocations after 200 warm-up steps.
+void ExpectNoAllocationInSteps(Simulation& sim, const ScenarioParams& s) {
   SimLog log(LogCapacity(s));
   for (int i = 0; i < 200 && sim.Step(log); ++i) {
   }
@@ -24,6 +23,12 @@ void ExpectNoAllocationInSteps(const ScenarioParams& s) {
   }
   EXPECT_EQ(testing::StopCountingAllocations(), 0) << "heap allocations inside Simulation::Step()";
   EXPECT_EQ(sim.status().exit, SimExit::kCompleted);
+}
+
+void ExpectNoAllocationInSteps(const ScenarioParams& s) {
+  auto controller = MakeScenarioController(s);
+  Simulation sim(s, *controller);
+  ExpectNoAllocationInSteps(sim, s);
 }
 
 TEST(NoAllocation, CountingWorks) {
@@ -254,14 +259,7 @@ TEST(NoAllocation, Replay) {
     c.command_radps.push_back(Vec4::Constant(s.airframe.hover_rotor_speed() * (1.0 + 1e-4 * k)));
   }
   Simulation sim(s, c);
-  SimLog log(LogCapacity(s));
-  for (int i = 0; i < 200 && sim.Step(log); ++i) {
-  }
-  testing::StartCountingAllocations();
-  while (sim.Step(log)) {
-  }
-  EXPECT_EQ(testing::StopCountingAllocations(), 0) << "heap allocations inside a replay's Step()";
-  EXPECT_EQ(sim.status().exit, SimExit::kCompleted);
+  ExpectNoAllocationInSteps(sim, s);
 }
 
 }  // namespace
