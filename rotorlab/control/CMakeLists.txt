@@ -1,6 +1,6 @@
 # Controllers (spec §5-§8) and their pure laws. One entry per controller in controller_registry.cc.
 rotorlab_add_module(control
-  SOURCES controller_params.cc controller_registry.cc pd_controller.cc
+  SOURCES pd_params.cc controller_registry.cc pd_controller.cc
           lqr_controller.cc
           pid_controller.cc
           pid_params.cc
@@ -11,6 +11,7 @@ rotorlab_add_module(control
           super_twisting_controller.cc
           super_twisting_params.cc
           laws/attitude_errors.cc
+          laws/attitude_geometry.cc
           laws/command_filter.cc
           laws/linear_analysis.cc
           laws/lqr_design.cc
@@ -18,5 +19,6 @@ rotorlab_add_module(control
           laws/riccati.cc
           laws/sliding_law.cc
           laws/tanh_mapping.cc
+          laws/thrust_vector.cc
   DEPS core dynamics fuzzy)
 rotorlab_sanitizer_compile_fast(laws/riccati.cc laws/linear_analysis.cc)

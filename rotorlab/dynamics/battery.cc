@@ -7,29 +7,43 @@
 
 namespace rotorlab {
 
+void BatteryParams::Declare(ParamDeclaration<BatteryParams>& d) {
+  using P = BatteryParams;
+  d.Field("enabled", &P::enabled).Doc("battery on");
+  d.Field("cell_count", &P::cell_count).Closed(1, 100).Doc("cells in series");
+  d.Field("capacity_mAh", &P::capacity_mAh)
+      .Unit("mAh")
+      .Range({0.0, 1e7, true, false})
+      .Doc("charge at full state of charge");
+  d.Field("internal_resistance_ohm", &P::internal_resistance_ohm)
+      .Unit("Ω")
+      .Closed(0.0, 100.0)
+      .Doc("R of the pack");
+  d.Field("initial_soc", &P::initial_soc)
+      .Range({0.0, 1.0, true, false})
+      .Doc("state of charge at t = 0");
+  d.Field("ocv_per_cell_V", &P::ocv_per_cell_V)
+      .Unit("V")
+      .Range({0.0, 100.0, true, false})
+      .Note("not decreasing")
+      .Doc(
+          "open-circuit voltage of one cell at SoC 0, 0.1, …, 1 (linear in between; a typical "
+          "LiPo curve)");
+  d.Field("efficiency", &P::efficiency)
+      .Range({0.0, 1.0, true, false})
+      .Doc("shaft power / electrical power of the motors and ESCs");
+}
+
 ValidationIssues BatteryParams::Validate() const {
-  ValidationIssues out;
-  if (cell_count < 1 || cell_count > 100) {
-    out.push_back({"cell_count", fmt::format("{}", cell_count), "must be in [1, 100]"});
-  }
-  CheckInterval(out, "capacity_mAh", capacity_mAh, {0.0, 1e7, true, false});
-  CheckInterval(out, "internal_resistance_ohm", internal_resistance_ohm, {0.0, 100.0});
-  CheckInterval(out, "initial_soc", initial_soc, {0.0, 1.0, true, false});
-  CheckInterval(out, "efficiency", efficiency, {0.0, 1.0, true, false});
-  bool ok = true;
-  for (int i = 0; i < 11; ++i) {
-    ok &= CheckInterval(out, fmt::format("ocv_per_cell_V[{}]", i), ocv_per_cell_V[i],
-                        {0.0, 100.0, true, false});
-  }
-  if (ok) {
-    for (int i = 1; i < 11; ++i) {
-      if (!(ocv_per_cell_V[i] >= ocv_per_cell_V[i - 1])) {
-        out.push_back({fmt::format("ocv_per_cell_V[{}]", i), FormatNumber(ocv_per_cell_V[i]),
-                       fmt::format("must not be below ocv_per_cell_V[{}] = {} (the voltage "
-                                   "cannot fall as the charge rises)",
-                                   i - 1, FormatNumber(ocv_per_cell_V[i - 1]))});
-        break;
-      }
+  ValidationIssues out = CheckDeclared(*this);
+  if (!out.empty()) return out;
+  for (int i = 1; i < 11; ++i) {
+    if (!(ocv_per_cell_V[i] >= ocv_per_cell_V[i - 1])) {
+      out.push_back({fmt::format("ocv_per_cell_V[{}]", i), FormatNumber(ocv_per_cell_V[i]),
+                     fmt::format("must not be below ocv_per_cell_V[{}] = {} (the voltage "
+                                 "cannot fall as the charge rises)",
+                                 i - 1, FormatNumber(ocv_per_cell_V[i - 1]))});
+      break;
     }
   }
   return out;

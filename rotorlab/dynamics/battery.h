@@ -13,6 +13,7 @@
 // (sqrt(F_max / K_t)) and V_full = n_cells OCV(1), the unloaded full pack. A run whose charge
 // reaches zero ends (exit status battery_empty).
 
+#include "rotorlab/core/params.h"
 #include "rotorlab/core/types.h"
 #include "rotorlab/core/validation.h"
 
@@ -29,6 +30,7 @@ struct BatteryParams {
                                                  3.77, 3.80, 3.84, 3.87, 3.95, 4.02, 4.11, 4.20)
                                                     .finished();
   double efficiency = 0.7;  // shaft power / electrical power (motors and ESCs)
+  static void Declare(ParamDeclaration<BatteryParams>& d);
   ValidationIssues Validate() const;
 };
 

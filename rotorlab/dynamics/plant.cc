@@ -7,10 +7,37 @@
 
 namespace rotorlab {
 
-ValidationIssues GroundEffectParams::Validate() const {
-  ValidationIssues out;
-  CheckInterval(out, "ground_height_m", ground_height_m, {-10000.0, 10000.0});
-  return out;
+void PlantOptions::Declare(ParamDeclaration<PlantOptions>& d) {
+  d.Field("model", &PlantOptions::model, kPlantModelNames)
+      .Doc(
+          "`full`: the nonlinear 6-DOF truth model (spec §2.3); `design`: the small-angle "
+          "control-design model (spec §2.4)");
+  d.Field("motor_lag", &PlantOptions::motor_lag)
+      .Doc(
+          "first-order lag on each rotor speed with `motor_time_constant_s`; `false`: the rotors "
+          "follow the command instantly (\"paper mode\")");
+}
+
+void AeroParams::Declare(ParamDeclaration<AeroParams>& d) {
+  using P = AeroParams;
+  d.Field("enabled", &P::enabled).Doc("the aerodynamics on");
+  d.Field("frame_drag", &P::frame_drag)
+      .Doc("frame (parasitic) drag, quadratic in the airspeed, at the centre of mass");
+  d.Field("rotor_drag", &P::rotor_drag)
+      .Doc(
+          "rotor drag (H-force, `rotor_drag_coeff`) and induced inflow (`induced_inflow_coeff`) at "
+          "each hub");
+  d.Field("translational_lift", &P::translational_lift).Doc("translational lift at each rotor");
+  d.Field("blade_flapping", &P::blade_flapping).Doc("blade-flapping moment at each hub");
+}
+
+void GroundEffectParams::Declare(ParamDeclaration<GroundEffectParams>& d) {
+  using P = GroundEffectParams;
+  d.Field("enabled", &P::enabled).Doc("ground effect on");
+  d.Field("ground_height_m", &P::ground_height_m)
+      .Unit("m")
+      .Closed(-10000.0, 10000.0)
+      .Doc("height of the ground plane, world z");
 }
 
 QuadrotorPlant::QuadrotorPlant(const QuadrotorParams& params, const PlantOptions& options,

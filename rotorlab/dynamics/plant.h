@@ -22,6 +22,10 @@
 // or ground effect runs the closed forms of spec §2.2 (bit for bit the original model), anything
 // else the general one; StepRk4 branches once per step, never inside a stage.
 
+#include <array>
+#include <string_view>
+#include <utility>
+
 #include "rotorlab/core/external_effects.h"
 #include "rotorlab/core/rotation.h"
 #include "rotorlab/core/state.h"
@@ -31,6 +35,10 @@
 namespace rotorlab {
 
 enum class PlantModel { kFull, kDesign };
+inline constexpr std::array<std::pair<std::string_view, PlantModel>, 2> kPlantModelNames{{
+    {"full", PlantModel::kFull},
+    {"design", PlantModel::kDesign},
+}};
 
 // The rotor and frame aerodynamics (scenario section `aero`), off unless enabled. The coefficients
 // are the airframe's (QuadrotorParams); each term can be left out. With the airspeed
@@ -46,6 +54,7 @@ struct AeroParams {
   bool rotor_drag = true;
   bool translational_lift = true;
   bool blade_flapping = true;
+  static void Declare(ParamDeclaration<AeroParams>& d);
 };
 
 // Ground effect (scenario section `ground_effect`), off unless enabled: each rotor's thrust is
@@ -55,12 +64,13 @@ struct AeroParams {
 struct GroundEffectParams {
   bool enabled = false;
   double ground_height_m = 0.0;
-  ValidationIssues Validate() const;
+  static void Declare(ParamDeclaration<GroundEffectParams>& d);
 };
 
 struct PlantOptions {
   PlantModel model = PlantModel::kFull;
   bool motor_lag = true;  // first-order lag on each rotor speed (tau_m from QuadrotorParams)
+  static void Declare(ParamDeclaration<PlantOptions>& d);
 };
 
 // What the aerodynamics and the ground add, for the log.

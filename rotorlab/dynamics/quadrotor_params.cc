@@ -146,73 +146,116 @@ void CheckGeometry(const QuadrotorParams& p, ValidationIssues& out) {
 
 }  // namespace
 
-ValidationIssues QuadrotorParams::Validate() const {
-  ValidationIssues out;
-  CheckInterval(out, "mass_kg", mass_kg, {0.0, 1000.0, true, false});
-  CheckInterval(out, "gravity_mps2", gravity_mps2, {0.0, 100.0, true, false});
-  CheckInterval(out, "arm_length_m", arm_length_m, {0.0, 10.0, true, false});
-  const char* inertia_keys[3] = {"inertia_kgm2[0]", "inertia_kgm2[1]", "inertia_kgm2[2]"};
-  bool inertia_ok = true;
-  for (int i = 0; i < 3; ++i) {
-    inertia_ok &= CheckInterval(out, inertia_keys[i], inertia_kgm2[i], {0.0, 1000.0, true, false});
-  }
-  // A rigid body's principal moments obey the triangle inequality (J_x + J_y >= J_z etc.).
-  if (inertia_ok) {
-    const Vec3& J = inertia_kgm2;
-    const double slack = 1e-12 * J.sum();
-    if (J[0] + J[1] < J[2] - slack || J[1] + J[2] < J[0] - slack || J[0] + J[2] < J[1] - slack) {
-      out.push_back({"inertia_kgm2",
-                     FormatNumber(J[0]) + ", " + FormatNumber(J[1]) + ", " + FormatNumber(J[2]),
-                     "principal moments must satisfy the triangle inequality (J_i + J_j >= J_k)"});
-    }
-  }
-  bool rotor_ok = CheckPositive(out, "thrust_coeff", thrust_coeff);
-  rotor_ok &= CheckPositive(out, "drag_coeff", drag_coeff);
-  CheckInterval(out, "rotor_inertia_kgm2", rotor_inertia_kgm2, {0.0, 1.0, false, false});
-  CheckNonNegative(out, "min_rotor_thrust_N", min_rotor_thrust_N);
-  if (CheckPositive(out, "max_rotor_thrust_N", max_rotor_thrust_N) && std::isfinite(mass_kg) &&
-      std::isfinite(gravity_mps2) && mass_kg > 0 && gravity_mps2 > 0) {
-    // Four rotors must at least lift the vehicle, with 5% margin to control attitude.
-    const double needed = 1.05 * mass_kg * gravity_mps2 / 4.0;
-    if (max_rotor_thrust_N < needed) {
-      out.push_back({"max_rotor_thrust_N", FormatNumber(max_rotor_thrust_N),
-                     "must be at least 1.05*m*g/4 = " + FormatNumber(needed) +
-                         " N so that four rotors can hover the airframe"});
-    }
-    if (std::isfinite(min_rotor_thrust_N) && min_rotor_thrust_N >= mass_kg * gravity_mps2 / 4.0) {
-      out.push_back({"min_rotor_thrust_N", FormatNumber(min_rotor_thrust_N),
-                     "must be below m*g/4 = " + FormatNumber(mass_kg * gravity_mps2 / 4.0) + " N"});
-    }
-  } else {
-    rotor_ok = false;
-  }
-  CheckInterval(out, "motor_time_constant_s", motor_time_constant_s, {0.0, 1.0, true, false});
+void QuadrotorParams::Declare(ParamDeclaration<QuadrotorParams>& d) {
+  using P = QuadrotorParams;
+  d.Field("mass_kg", &P::mass_kg).Unit("kg").Range({0.0, 1000.0, true, false}).Doc("m");
+  d.Field("gravity_mps2", &P::gravity_mps2).Unit("m/s²").Range({0.0, 100.0, true, false}).Doc("g");
+  d.Field("arm_length_m", &P::arm_length_m)
+      .Unit("m")
+      .Range({0.0, 10.0, true, false})
+      .Doc("l, centre to rotor axis (`plus` and `x` layouts)");
+  d.Field("inertia_kgm2", &P::inertia_kgm2)
+      .Unit("kg m²")
+      .Range({0.0, 1000.0, true, false})
+      .Note("and J_i + J_j ≥ J_k (triangle inequality of a rigid body)")
+      .Doc("diag(J_φ, J_θ, J_ψ)");
+  d.Field("thrust_coeff", &P::thrust_coeff).Unit("N s²/rad²").Positive().Doc("K_t, F_i = K_t Ω_i²");
+  d.Field("drag_coeff", &P::drag_coeff).Unit("N m s²/rad²").Positive().Doc("K_d, Q_i = K_d Ω_i²");
+  d.Field("rotor_inertia_kgm2", &P::rotor_inertia_kgm2)
+      .Unit("kg m²")
+      .Closed(0.0, 1.0)
+      .Doc("J_r (0 = the paper's assumption)");
+  d.Field("min_rotor_thrust_N", &P::min_rotor_thrust_N)
+      .Unit("N")
+      .NonNegative()
+      .Note("and below m g / 4")
+      .Doc("F_min per rotor");
+  d.Field("max_rotor_thrust_N", &P::max_rotor_thrust_N)
+      .Unit("N")
+      .Positive()
+      .Note("and at least 1.05 m g / 4 (with `explicit`, 1.05 times the largest hover thrust)")
+      .Doc("F_max per rotor (paper: m g / 2, a thrust-to-weight ratio of 2)");
+  d.Field("motor_time_constant_s", &P::motor_time_constant_s)
+      .Unit("s")
+      .Range({0.0, 1.0, true, false})
+      .Doc("τ_m of the first-order motor lag");
+  d.Field("rotor_layout", &P::rotor_layout, kRotorLayoutNames)
+      .Note("an invertible allocation (see below)")
+      .Doc(
+          "where the rotors are ([rotor layouts](conventions.md#rotor-layouts)): `plus` "
+          "r₁ = (l, 0, 0), r₂ = (0, −l, 0), r₃ = (−l, 0, 0), r₄ = (0, l, 0) (the paper's); `x` "
+          "the same turned by +45° about z_B (rotor 1 front left at l(√½, √½, 0), then clockwise "
+          "seen from above; RotorPy's numbering); `explicit` `rotor_positions_m`");
+  d.Field("rotor_positions_m", &P::rotor_positions_m)
+      .Unit("m")
+      .Closed(-10.0, 10.0)
+      .CheckedWhen([](const P& p) { return p.rotor_layout == RotorLayout::kExplicit; },
+                   "with `rotor_layout: explicit`")
+      .Doc(
+          "r_i of rotors 1–4 from the centre of mass, body frame: a list of four `[x, y, z]` rows "
+          "(read only with `rotor_layout: explicit`)");
+  d.Field("rotor_directions", &P::rotor_directions)
+      .Note("each 1 or −1")
+      .Doc(
+          "s_i, the sign of rotor i's reaction torque about z_B (Q_i = s_i K_d Ω_i²; the rotor "
+          "spins about −s_i z_B, so −1 is CCW seen from above); every layout");
+  d.Field("rotor_radius_m", &P::rotor_radius_m)
+      .Unit("m")
+      .Range({0.0, 10.0, true, false})
+      .Doc("R, the propeller radius (`ground_effect`)");
+  d.Field("frame_drag_coeff", &P::frame_drag_coeff)
+      .Unit("N/(m/s)²")
+      .NonNegative()
+      .Doc("c_D per body axis: frame (parasitic) drag D = −‖v_a‖ diag(c_D) v_a (`aero`)");
+  d.Field("rotor_drag_coeff", &P::rotor_drag_coeff)
+      .Unit("kg/rad")
+      .NonNegative()
+      .Doc("k_d: in-plane rotor drag (H-force) H_i = −Ω_i diag(k_d, k_d, k_z) v_i (`aero`)");
+  d.Field("induced_inflow_coeff", &P::induced_inflow_coeff)
+      .Unit("kg/rad")
+      .NonNegative()
+      .Doc("k_z: the same along the rotor axis (`aero`)");
+  d.Field("translational_lift_coeff", &P::translational_lift_coeff)
+      .Unit("kg/m")
+      .NonNegative()
+      .Doc("k_h: translational lift k_h (v_i,x² + v_i,y²) added to each rotor's thrust (`aero`)");
+  d.Field("flapping_coeff", &P::flapping_coeff)
+      .Unit("kg m/rad")
+      .NonNegative()
+      .Doc("k_flap: blade-flapping moment k_flap Ω_i (v_i × e3) at each hub (`aero`)");
+}
 
-  // Geometry.
-  if (rotor_layout == RotorLayout::kExplicit) {
-    for (int i = 0; i < 4; ++i) {
-      for (int j = 0; j < 3; ++j) {
-        rotor_ok &= CheckInterval(out, fmt::format("rotor_positions_m[{}][{}]", i, j),
-                                  rotor_positions_m(i, j), {-10.0, 10.0});
-      }
-    }
+ValidationIssues QuadrotorParams::Validate() const {
+  ValidationIssues out = CheckDeclared(*this);
+  if (!out.empty()) return out;
+  // A rigid body's principal moments obey the triangle inequality (J_x + J_y >= J_z etc.).
+  const Vec3& J = inertia_kgm2;
+  const double slack = 1e-12 * J.sum();
+  if (J[0] + J[1] < J[2] - slack || J[1] + J[2] < J[0] - slack || J[0] + J[2] < J[1] - slack) {
+    out.push_back({"inertia_kgm2",
+                   FormatNumber(J[0]) + ", " + FormatNumber(J[1]) + ", " + FormatNumber(J[2]),
+                   "principal moments must satisfy the triangle inequality (J_i + J_j >= J_k)"});
   }
+  // Four rotors must at least lift the vehicle, with 5% margin to control attitude.
+  const double needed = 1.05 * mass_kg * gravity_mps2 / 4.0;
+  if (max_rotor_thrust_N < needed) {
+    out.push_back({"max_rotor_thrust_N", FormatNumber(max_rotor_thrust_N),
+                   "must be at least 1.05*m*g/4 = " + FormatNumber(needed) +
+                       " N so that four rotors can hover the airframe"});
+  }
+  if (min_rotor_thrust_N >= mass_kg * gravity_mps2 / 4.0) {
+    out.push_back({"min_rotor_thrust_N", FormatNumber(min_rotor_thrust_N),
+                   "must be below m*g/4 = " + FormatNumber(mass_kg * gravity_mps2 / 4.0) + " N"});
+  }
+  bool directions_ok = true;
   for (int i = 0; i < 4; ++i) {
     if (rotor_directions[i] != 1.0 && rotor_directions[i] != -1.0) {
       out.push_back({fmt::format("rotor_directions[{}]", i), FormatNumber(rotor_directions[i]),
                      "must be 1 or -1 (the sign of the rotor's reaction torque about z_B)"});
-      rotor_ok = false;
+      directions_ok = false;
     }
   }
-  if (rotor_ok && std::isfinite(arm_length_m) && arm_length_m > 0.0) CheckGeometry(*this, out);
-  CheckInterval(out, "rotor_radius_m", rotor_radius_m, {0.0, 10.0, true, false});
-
-  // Aerodynamic coefficients: each term opposes the airspeed or adds lift, so none is negative.
-  CheckEachNonNegative(out, "frame_drag_coeff", frame_drag_coeff);
-  CheckNonNegative(out, "rotor_drag_coeff", rotor_drag_coeff);
-  CheckNonNegative(out, "induced_inflow_coeff", induced_inflow_coeff);
-  CheckNonNegative(out, "translational_lift_coeff", translational_lift_coeff);
-  CheckNonNegative(out, "flapping_coeff", flapping_coeff);
+  if (directions_ok) CheckGeometry(*this, out);
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "rotorlab/core/params.h"
 #include "rotorlab/core/types.h"
 #include "rotorlab/core/validation.h"
 
@@ -56,7 +57,7 @@ struct QuadrotorParams {
   double rotor_radius_m = 0.147;  // R, for ground effect (scaled from the Hummingbird)
 
   // Aerodynamic coefficients, used only when the scenario turns the aerodynamics on (aero.enabled;
-  // rotorlab/dynamics/aero.h has the equations). The paper gives none: these are the Hummingbird's
+  // rotorlab/dynamics/plant.h has the equations). The paper gives none: these are the Hummingbird's
   // (RotorPy) scaled to this airframe, so that each term bears the same ratio to the weight at
   // hover (docs/conventions.md, "Aerodynamics").
   Vec3 frame_drag_coeff{0.0108, 0.0108, 0.0216};  // c_D per body axis [N/(m/s)^2]
@@ -65,6 +66,8 @@ struct QuadrotorParams {
   double translational_lift_coeff = 0.01865;      // k_h [kg/m]
   double flapping_coeff = 0.0;                    // k_flap [kg m/rad]
 
+  // Every field but `name` (which the preset sets): key, unit, range, meaning.
+  static void Declare(ParamDeclaration<QuadrotorParams>& d);
   // Every non-physical value, with key, value and valid range. Empty means valid.
   ValidationIssues Validate() const;
 

@@ -1,11 +1,15 @@
 #include "rotorlab/sim/simulator.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "rotorlab/control/controller_registry.h"
+#include "rotorlab/control/laws/attitude_errors.h"
 #include "rotorlab/core/rotation.h"
 #include "rotorlab/estimation/acceleration.h"
 
@@ -60,15 +64,19 @@ std::size_t LogCapacity(const ScenarioParams& scenario) {
 }
 
 Simulation::Simulation(const ScenarioParams& scenario, Controller& controller)
-    : Simulation(scenario, &controller, nullptr) {}
+    : Simulation(scenario, nullptr, &controller, nullptr) {}
 
 Simulation::Simulation(const ScenarioParams& scenario, const RotorCommandSchedule& commands)
-    : Simulation(scenario, nullptr, &commands) {}
+    : Simulation(scenario, nullptr, nullptr, &commands) {}
 
-Simulation::Simulation(const ScenarioParams& scenario, Controller* controller,
-                       const RotorCommandSchedule* commands)
+Simulation::Simulation(const ScenarioParams& scenario)
+    : Simulation(scenario, MakeScenarioController(scenario), nullptr, nullptr) {}
+
+Simulation::Simulation(const ScenarioParams& scenario, std::unique_ptr<Controller> owned,
+                       Controller* external, const RotorCommandSchedule* commands)
     : scenario_(scenario),
-      controller_(controller),
+      owned_controller_(std::move(owned)),
+      controller_(external != nullptr ? external : owned_controller_.get()),
       commands_(commands),
       controller_model_(MakeControllerContext(scenario).model),
       resolved_(ResolveEstimation(scenario)),
@@ -101,10 +109,24 @@ Simulation::Simulation(const ScenarioParams& scenario, Controller* controller,
     if (d) disturbances_.push_back(std::move(d));
   }
   controller_ns_.resize(static_cast<std::size_t>(total_steps_ / inner_every_ + 2));
-  Reset();
+  ResetState();
+  if (external == nullptr && commands == nullptr) {
+    owning_ = true;
+    owned_log_ = std::make_unique<SimLog>();
+    owned_log_->Reserve(LogCapacity(scenario));
+    AdvanceToControlTick();
+  }
 }
 
 void Simulation::Reset() {
+  if (owning_) {
+    Reset(std::nullopt);
+  } else {
+    ResetState();
+  }
+}
+
+void Simulation::ResetState() {
   n_ = 0;
   inner_phase_ = outer_phase_ = log_phase_ = 0;
   staged_rows_ = 0;
@@ -209,11 +231,9 @@ void Simulation::RunOuterEstimation(double t, const Vec3& f_B_true,
 void Simulation::RunAttitudeObserver() {
   if (observers_.kind() == ObserverKind::kNone) return;
   const Vec3& J = controller_model_.inertia_kgm2;
+  // The attitude channels' known coupling f_c(η̇) of the controller's model, as the cascades use it.
   const Vec3 eta_dot = EulerRateMatrix(euler_seen_) * w_seen_B_;
-  const Vec3 coupling((J.y() - J.z()) / J.x(), (J.z() - J.x()) / J.y(), (J.x() - J.y()) / J.z());
-  const Vec3 f_att(coupling.x() * eta_dot.y() * eta_dot.z(),
-                   coupling.y() * eta_dot.x() * eta_dot.z(),
-                   coupling.z() * eta_dot.x() * eta_dot.y());
+  const Vec3 f_att = laws::CalcEulerCoupling(laws::CalcEulerCouplingCoefficients(J), eta_dot);
   const Vec3 u_mod = applied_hat_.tau_B.cwiseQuotient(J);
   observers_.UpdateAttitude(euler_seen_, f_att, u_mod, inner_dt_);
 }
@@ -323,8 +343,8 @@ void Simulation::FlushLog(SimLog& log) {
   log.FenceStreamedRows();
 }
 
-bool Simulation::Step(SimLog& log) {
-  if (status_.exit != SimExit::kRunning) return false;
+Simulation::TickPhase Simulation::BeginTick(SimLog& log) {
+  if (status_.exit != SimExit::kRunning) return TickPhase::kEnded;
   const double t = time();
 
   if (n_ >= total_steps_) {
@@ -337,7 +357,7 @@ bool Simulation::Step(SimLog& log) {
     status_.exit = SimExit::kCompleted;
     status_.end_time_s = t;
     status_.steps = n_;
-    return false;
+    return TickPhase::kEnded;
   }
 
   // 1. Disturbances and faults over [t_n, t_n+1).
@@ -361,50 +381,54 @@ bool Simulation::Step(SimLog& log) {
     // 3. Position estimator and position observer.
     RunOuterEstimation(t, f_B_true, lidar_z);
   }
+  if (!inner_tick) return TickPhase::kNoControl;
 
-  // A replay's rotor command for this step comes from the schedule.
-  if (commands_ != nullptr) ApplyReplayCommand(t);
-
-  // 4. Attitude observer, controller, mixer and motor model on inner ticks.
-  if (inner_tick) {
-    RunAttitudeObserver();
-    ref_ = trajectory_->Sample(t);
-    if (controller_ != nullptr) {
-      ControlInput& in = control_input_;
-      in.t = t;
-      in.outer_tick = outer_tick;
-      if (truth) {
-        in.state.p_W = Position(x_);
-        in.state.v_W = Velocity(x_);
-      } else if (estimator_.initialized()) {
-        in.state.p_W = estimator_.p_W();
-        in.state.v_W = estimator_.v_W();
-      } else {
-        in.state.p_W = launch_p_W_;
-        in.state.v_W = launch_v_W_;
-      }
-      in.state.euler = euler_seen_;
-      in.state.w_B = w_seen_B_;
-      in.ref = ref_;
-      in.dhat = observers_.estimate();
-      in.dhat_error_bound = observers_.ErrorBound();
-
-      const auto start = std::chrono::steady_clock::now();
-      const Command cmd = controller_->Compute(in);
-      const auto stop = std::chrono::steady_clock::now();
-      if (compute_calls_++ >= ControllerTiming::kWarmupCalls &&
-          timed_calls_ < static_cast<std::int64_t>(controller_ns_.size())) {
-        controller_ns_[static_cast<std::size_t>(timed_calls_++)] =
-            std::chrono::duration<double, std::nano>(stop - start).count();
-      }
-
-      mix_ = mixer_.Mix(cmd);
-      input_.rotor_speed_cmd = mix_.rotor_speed_cmd;
-    }
-    UpdateMotorModel();
-    ++inner_ticks_;
-    if (mix_.saturated) ++saturated_ticks_;
+  // 4. Attitude observer and the controller's input on inner ticks.
+  RunAttitudeObserver();
+  ref_ = trajectory_->Sample(t);
+  ControlInput& in = control_input_;
+  in.t = t;
+  in.outer_tick = outer_tick;
+  if (truth) {
+    in.state.p_W = Position(x_);
+    in.state.v_W = Velocity(x_);
+  } else if (estimator_.initialized()) {
+    in.state.p_W = estimator_.p_W();
+    in.state.v_W = estimator_.v_W();
+  } else {
+    in.state.p_W = launch_p_W_;
+    in.state.v_W = launch_v_W_;
   }
+  in.state.euler = euler_seen_;
+  in.state.w_B = w_seen_B_;
+  in.ref = ref_;
+  in.dhat = observers_.estimate();
+  in.dhat_error_bound = observers_.ErrorBound();
+  return TickPhase::kControl;
+}
+
+Command Simulation::TimedCompute() {
+  const auto start = std::chrono::steady_clock::now();
+  const Command cmd = controller_->Compute(control_input_);
+  const auto stop = std::chrono::steady_clock::now();
+  if (compute_calls_++ >= ControllerTiming::kWarmupCalls &&
+      timed_calls_ < static_cast<std::int64_t>(controller_ns_.size())) {
+    controller_ns_[static_cast<std::size_t>(timed_calls_++)] =
+        std::chrono::duration<double, std::nano>(stop - start).count();
+  }
+  return cmd;
+}
+
+// The mixer's output (mix_) goes to the rotors and the controller-side motor model.
+void Simulation::ApplyMix() {
+  input_.rotor_speed_cmd = mix_.rotor_speed_cmd;
+  UpdateMotorModel();
+  ++inner_ticks_;
+  if (mix_.saturated) ++saturated_ticks_;
+}
+
+bool Simulation::FinishTick(SimLog& log) {
+  const double t = time();
   if (battery_on_) ApplyBattery();
   ApplyInstantRotors(plant_, x_, input_);
   // The derivative at t_n with this step's inputs: the log's d_* and the accelerometer average use
@@ -450,19 +474,6 @@ void Simulation::Finish(SimExit exit, DivergenceReason reason, double t, SimLog&
   status_.steps = n_;
 }
 
-void Simulation::ApplyReplayCommand(double t) {
-  const RotorCommandSchedule& c = *commands_;
-  const double tol = RotorCommandSchedule::kTimeTolerance * h_;
-  while (replay_row_ + 1 < c.size() && c.t_s[replay_row_ + 1] <= t + tol) ++replay_row_;
-  const Vec4& cmd = c.command_radps[replay_row_];
-  const Vec4 clipped = cmd.cwiseMax(min_rotor_speed_).cwiseMin(max_rotor_speed_);
-  mix_.rotor_speed_cmd = clipped;
-  mix_.rotor_thrust_N = scenario_.airframe.thrust_coeff * clipped.cwiseAbs2();
-  mix_.achieved = mixer_.Forward(clipped);
-  mix_.saturated = clipped != cmd;
-  input_.rotor_speed_cmd = clipped;
-}
-
 void Simulation::ApplyBattery() {
   const Vec4 omega = RotorSpeed(x_);
   const Vec4 w_eff = input_.effects.rotor_effectiveness.cwiseProduct(omega.cwiseAbs2());
@@ -472,17 +483,178 @@ void Simulation::ApplyBattery() {
       mix_.rotor_speed_cmd.cwiseMin(max_rotor_speed_ * battery_.SpeedLimitFactor());
 }
 
-SimResult Simulate(const ScenarioParams& scenario, Controller& controller, SimLog& log) {
-  log.Reserve(LogCapacity(scenario));
-  Simulation sim(scenario, controller);
-  const auto start = std::chrono::steady_clock::now();
-  while (sim.Step(log)) {
-  }
-  const auto stop = std::chrono::steady_clock::now();
+MixerOutput Simulation::MixRotorSpeeds(const Vec4& rotor_speeds) const {
+  // The rotors' own limits: the true airframe's, whatever the controller's model says.
+  MixerOutput mixed;
+  mixed.rotor_speed_cmd = rotor_speeds.cwiseMax(min_rotor_speed_).cwiseMin(max_rotor_speed_);
+  mixed.saturated = mixed.rotor_speed_cmd != rotor_speeds;
+  mixed.rotor_thrust_N = controller_model_.thrust_coeff * mixed.rotor_speed_cmd.array().square();
+  mixed.achieved = mixer_.Forward(mixed.rotor_speed_cmd);
+  return mixed;
+}
 
+void Simulation::MixReplayCommand(double t) {
+  const RotorCommandSchedule& c = *commands_;
+  const double tol = RotorCommandSchedule::kTimeTolerance * h_;
+  const std::size_t row = replay_row_;
+  while (replay_row_ + 1 < c.size() && c.t_s[replay_row_ + 1] <= t + tol) ++replay_row_;
+  // A row is mixed once, when it takes effect (and at t = 0).
+  if (replay_row_ != row || n_ == 0) mix_ = MixRotorSpeeds(c.command_radps[replay_row_]);
+}
+
+bool Simulation::Tick(SimLog& log) {
+  const TickPhase phase = BeginTick(log);
+  if (phase == TickPhase::kEnded) return false;
+  if (commands_ != nullptr) {
+    // Open loop: the schedule's command on every physics tick; the controller-side motor model and
+    // the tick counts on inner ticks, as with a controller.
+    MixReplayCommand(time());
+    if (phase == TickPhase::kControl) {
+      ApplyMix();
+    } else {
+      input_.rotor_speed_cmd = mix_.rotor_speed_cmd;
+    }
+  } else if (phase == TickPhase::kControl) {
+    mix_ = mixer_.Mix(TimedCompute());
+    ApplyMix();
+  }
+  return FinishTick(log);
+}
+
+// ---- step API ----
+
+void Simulation::RequireOwned(const char* what) const {
+  if (!owning_) {
+    throw std::logic_error(std::string("Simulation::") + what +
+                           " belongs to the step API: construct the simulation from the scenario "
+                           "alone");
+  }
+}
+
+void Simulation::AdvanceToControlTick() {
+  while (true) {
+    const TickPhase phase = BeginTick(*owned_log_);
+    if (phase != TickPhase::kNoControl) break;
+    FinishTick(*owned_log_);
+  }
+  FillObservation();
+}
+
+void Simulation::FillObservation() {
+  Observation& o = observation_;
+  o.control = control_input_;
+  o.sensors.gyro_B = sensors_.gyro_B();
+  o.sensors.euler = sensors_.euler();
+  o.sensors.accel_B = sensors_.accel_B();
+  const auto& fix = sensors_.gps_fix();
+  o.sensors.gps_valid = fix.has_value();
+  if (fix) {
+    o.sensors.gps_p_W = fix->p_W;
+    o.sensors.gps_t_meas_s = fix->t_meas_s;
+  }
+  o.truth.p_W = Position(x_);
+  o.truth.v_W = Velocity(x_);
+  o.truth.euler = Vec3(x_[state_index::kEuler], x_[state_index::kEuler + 1],
+                       WrapAngle(x_[state_index::kEuler + 2]));
+  o.truth.w_B = BodyRate(x_);
+  o.truth.rotor_speed = RotorSpeed(x_);
+}
+
+const Observation& Simulation::Reset(std::optional<std::uint64_t> seed) {
+  RequireOwned("Reset(seed)");
+  if (seed && *seed != scenario_.seed) {
+    scenario_.seed = *seed;
+    // The controller's airframe model may depend on the seed (a random D5 mismatch): rebuild
+    // what is made from it.
+    const ControllerContext context = MakeControllerContext(scenario_);
+    controller_model_ = context.model;
+    mixer_ = Mixer(controller_model_);
+    owned_controller_ = MakeController(scenario_.controller, context);
+    controller_ = owned_controller_.get();
+  }
+  ResetState();
+  owned_log_->Clear();
+  step_wall_s_ = 0.0;
+  AdvanceToControlTick();
+  return observation_;
+}
+
+const Observation& Simulation::Step() {
+  RequireOwned("Step()");
+  if (done()) return observation_;
+  const auto start = std::chrono::steady_clock::now();
+  mix_ = mixer_.Mix(TimedCompute());
+  ApplyMix();
+  FinishTick(*owned_log_);
+  AdvanceToControlTick();
+  step_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return observation_;
+}
+
+namespace {
+
+void RequirePeriods(int periods) {
+  if (periods < 1) {
+    throw std::invalid_argument(fmt::format("periods: {} must be at least 1", periods));
+  }
+}
+
+}  // namespace
+
+const Observation& Simulation::Step(const Command& command, int periods) {
+  RequireOwned("Step(command)");
+  RequirePeriods(periods);
+  if (!std::isfinite(command.thrust_N) || !command.tau_B.allFinite()) {
+    throw std::invalid_argument(fmt::format(
+        "command (U1, tau_x, tau_y, tau_z) = ({}, {}, {}, {}) is not finite: refused, nothing "
+        "integrated",
+        command.thrust_N, command.tau_B.x(), command.tau_B.y(), command.tau_B.z()));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const MixerOutput mixed = mixer_.Mix(command);
+  for (int k = 0; k < periods && !done(); ++k) {
+    mix_ = mixed;
+    ApplyMix();
+    FinishTick(*owned_log_);
+    AdvanceToControlTick();
+  }
+  step_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return observation_;
+}
+
+const Observation& Simulation::StepRotorSpeeds(const Vec4& rotor_speeds, int periods) {
+  RequireOwned("StepRotorSpeeds");
+  RequirePeriods(periods);
+  if (!rotor_speeds.allFinite()) {
+    throw std::invalid_argument(fmt::format(
+        "rotor speeds ({}, {}, {}, {}) rad/s are not finite: refused, nothing integrated",
+        rotor_speeds[0], rotor_speeds[1], rotor_speeds[2], rotor_speeds[3]));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const MixerOutput mixed = MixRotorSpeeds(rotor_speeds);
+  for (int k = 0; k < periods && !done(); ++k) {
+    mix_ = mixed;
+    ApplyMix();
+    FinishTick(*owned_log_);
+    AdvanceToControlTick();
+  }
+  step_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return observation_;
+}
+
+const SimLog& Simulation::log() {
+  RequireOwned("log()");
+  FlushLog(*owned_log_);
+  return *owned_log_;
+}
+
+namespace {
+
+// Status, compute-time statistics and counters of a run; the wall time is the caller's.
+SimResult Summarize(const Simulation& sim, double wall_time_s) {
   SimResult result;
   result.status = sim.status();
-  result.wall_time_s = std::chrono::duration<double>(stop - start).count();
+  result.wall_time_s = wall_time_s;
   result.real_time_factor =
       result.wall_time_s > 0.0 ? result.status.end_time_s / result.wall_time_s : 0.0;
   result.inner_ticks = sim.inner_ticks();
@@ -503,22 +675,32 @@ SimResult Simulate(const ScenarioParams& scenario, Controller& controller, SimLo
   return result;
 }
 
+}  // namespace
+
+SimResult Simulation::Result() const {
+  RequireOwned("Result()");
+  return Summarize(*this, step_wall_s_);
+}
+
+SimResult Simulate(const ScenarioParams& scenario, Controller& controller, SimLog& log) {
+  log.Reserve(LogCapacity(scenario));
+  Simulation sim(scenario, controller);
+  const auto start = std::chrono::steady_clock::now();
+  while (sim.Tick(log)) {
+  }
+  const auto stop = std::chrono::steady_clock::now();
+  return Summarize(sim, std::chrono::duration<double>(stop - start).count());
+}
+
 SimResult Replay(const ScenarioParams& scenario, const RotorCommandSchedule& commands,
                  SimLog& log) {
   log.Reserve(LogCapacity(scenario));
   Simulation sim(scenario, commands);
   const auto start = std::chrono::steady_clock::now();
-  while (sim.Step(log)) {
+  while (sim.Tick(log)) {
   }
   const auto stop = std::chrono::steady_clock::now();
-  SimResult result;
-  result.status = sim.status();
-  result.wall_time_s = std::chrono::duration<double>(stop - start).count();
-  result.real_time_factor =
-      result.wall_time_s > 0.0 ? result.status.end_time_s / result.wall_time_s : 0.0;
-  result.inner_ticks = sim.inner_ticks();
-  result.saturated_ticks = sim.saturated_ticks();
-  return result;
+  return Summarize(sim, std::chrono::duration<double>(stop - start).count());
 }
 
 }  // namespace rotorlab

@@ -16,15 +16,28 @@
 // controller sees their output or the truth. With the estimator as state source the controller
 // sees p̂, v̂ (PE), η̃ (AHRS) and ω̃ (gyro); before the PE's first fix (GPS latency or an outage at
 // take-off) it sees the launch position and velocity of the initial condition.
-// With a battery (scenario `battery`), every step loads it with the rotors' shaft power at t_n,
-// caps the rotor commands at the speed limit its terminal voltage allows, and after the step draws
-// its current; a run whose charge reaches zero ends with exit battery_empty. A replay (the
-// constructor with a RotorCommandSchedule) has no controller and no mixer: the rotor commands come
-// from the schedule on every physics step (clipped to the airframe's rotor-speed limits), Û and the
-// logged U1..U4 are the nominal rotor map of them; the sensors, the estimator and the observer run
-// as usual. After each step the state is checked for divergence (spec §2.3); a diverged run stops
-// with the reason and time and never logs a non-finite state. Everything is allocated in the
-// constructor: Step() allocates nothing and does no I/O.
+// With a battery (scenario `battery`), every physics tick loads it with the rotors' shaft power at
+// t_n, caps the rotor commands at the speed limit its terminal voltage allows, and after the tick
+// draws its current; a run whose charge reaches zero ends with exit battery_empty (in Tick() and
+// the step API alike). After each step the state is checked for divergence (spec §2.3); a diverged
+// run stops with the reason and time and never logs a non-finite state. Everything is allocated in
+// the constructor: Tick() and the Step*() of the step API allocate nothing and do no I/O.
+//
+// Three ways to drive it:
+//   - Tick(log), one physics tick with the controller given to the constructor acting on inner
+//     ticks: Simulate() runs a whole scenario this way;
+//   - Tick(log) open loop (the constructor with a RotorCommandSchedule, `rotorlab replay`): no
+//     controller; on every physics tick the rotor commands are the schedule's row at t_n, clipped
+//     to the airframe's rotor-speed limits and mixed as StepRotorSpeeds mixes them (Û and the
+//     logged U1..U4 are the nominal rotor map of them); the sensors, the estimator and the observer
+//     run as usual. Replay() runs a whole scenario this way;
+//   - the step API: Simulation(scenario) owns the scenario's registered controller and its log,
+//     and the caller advances it one control period (inner-loop tick) at a time, either letting
+//     that controller act (Step()) or supplying the command itself: U1 and the body torques
+//     (Step(command)) or the four rotor speeds (StepRotorSpeeds). Each returns the Observation at
+//     the next control tick: what a controller would see, the raw sensor readings, the truth, the
+//     reference with its derivatives and d̂. Reset(seed) reruns bit for bit. Driven with the
+//     commands of a built-in controller, the step API logs exactly what Simulate() logs.
 
 #include <array>
 #include <cstdint>
@@ -81,26 +94,82 @@ struct SimResult {
 // Rows a SimLog needs for the whole horizon (including the final sample at t = T).
 std::size_t LogCapacity(const ScenarioParams& scenario);
 
+// The true state at a control tick.
+struct TruthState {
+  Vec3 p_W = Vec3::Zero();          // m
+  Vec3 v_W = Vec3::Zero();          // m/s
+  Vec3 euler = Vec3::Zero();        // (phi, theta, psi) rad, psi wrapped to (-pi, pi]
+  Vec3 w_B = Vec3::Zero();          // rad/s
+  Vec4 rotor_speed = Vec4::Zero();  // Omega_i rad/s
+};
+
+// The sensors' latest readings at a control tick (sensors/README.md).
+struct SensorReadings {
+  Vec3 gyro_B = Vec3::Zero();   // rad/s
+  Vec3 euler = Vec3::Zero();    // AHRS (phi, theta, psi) rad
+  Vec3 accel_B = Vec3::Zero();  // specific force m/s^2 (the last outer-rate sample)
+  bool gps_valid = false;       // a fix has been delivered
+  Vec3 gps_p_W = Vec3::Zero();  // the last delivered fix, m
+  double gps_t_meas_s = 0.0;    // when it was measured
+};
+
+// What the step API reports at each control tick.
+struct Observation {
+  // Exactly what a registered controller receives: t, whether the outer loop is due, the state
+  // it sees (estimator output and gyro by default, the truth with state_source: truth), the
+  // reference with its derivatives, d̂ and its error bound.
+  ControlInput control;
+  SensorReadings sensors;
+  TruthState truth;
+};
+
 class Simulation {
  public:
   // Validates nothing: call scenario.Validate() first (the config layer does). Builds the plant,
-  // mixer, trajectory and disturbances and resets to t = 0.
+  // mixer, trajectory and disturbances and resets to t = 0. `controller` acts in Tick() and must
+  // outlive the simulation.
   Simulation(const ScenarioParams& scenario, Controller& controller);
   // Open loop: the scenario's plant flown with `commands` (kept by reference: it must outlive the
   // simulation); the scenario's controller is not used. The schedule must cover [0, horizon]
   // (config/command_reader.h checks it).
   Simulation(const ScenarioParams& scenario, const RotorCommandSchedule& commands);
+  // The step API: builds the scenario's registered controller (scenario.controller) and a log for
+  // the whole horizon, and stops at the first control tick (t = 0).
+  explicit Simulation(const ScenarioParams& scenario);
 
-  // Back to t = 0: initial condition, disturbances reseeded, controller reset.
+  // Back to t = 0: initial condition, disturbances reseeded, controller reset (with the step API,
+  // Reset(std::nullopt)).
   void Reset();
 
-  // One physics tick. Returns false once the run has ended (horizon reached or diverged); the final
-  // sample at t = T is logged when the horizon is reached. Rows reach `log` in blocks of
-  // SimLog::kBlockRows (sim_log.h says why): all of them are there once Step() has returned false;
-  // mid-run, FlushLog(log) writes the ones still held (and fences the streamed ones, for a reader
-  // on another thread). Reset() drops rows still held.
-  bool Step(SimLog& log);
+  // One physics tick. Returns false once the run has ended (horizon reached, diverged or the
+  // battery empty); the final sample at t = T is logged when the horizon is reached. Rows reach
+  // `log` in blocks of SimLog::kBlockRows (sim_log.h says why): all of them are there once Tick()
+  // has returned false; mid-run, FlushLog(log) writes the ones still held (and fences the streamed
+  // ones, for a reader on another thread). Reset() drops rows still held.
+  bool Tick(SimLog& log);
   void FlushLog(SimLog& log);
+
+  // ---- the step API (owning constructor only) ----
+  // Back to t = 0 with the scenario's seed, or `seed` from now on; returns the first observation.
+  const Observation& Reset(std::optional<std::uint64_t> seed);
+  // One control period with the registered controller acting.
+  const Observation& Step();
+  // `periods` control periods with the caller's command held: U1 [N] and the body torques [N m]
+  // through the mixer (clipped to the rotors' limits like any controller's), or the four rotor
+  // speeds [rad/s] (clipped to the airframe's rotor-speed limits). A non-finite command or fewer
+  // than one period throws std::invalid_argument and nothing is integrated. Once done(), the
+  // observation stays that of the last tick.
+  const Observation& Step(const Command& command, int periods = 1);
+  const Observation& StepRotorSpeeds(const Vec4& rotor_speeds, int periods = 1);
+  const Observation& observation() const { return observation_; }
+  // The run has ended (horizon reached, diverged or the battery empty): status() says which.
+  bool done() const { return status_.exit != SimExit::kRunning; }
+  // Whether the last applied command was clipped by the mixer or the rotor-speed limits.
+  bool last_command_saturated() const { return mix_.saturated; }
+  // The step API's log (every row once done(); FlushLog semantics before).
+  const SimLog& log();
+  // Status, controller cost and wall time of the step API's run so far, as Simulate() reports.
+  SimResult Result() const;
 
   const SimStatus& status() const { return status_; }
   const StateVector& state() const { return x_; }
@@ -122,14 +191,29 @@ class Simulation {
   const Battery* battery() const { return battery_on_ ? &battery_ : nullptr; }
 
  private:
-  Simulation(const ScenarioParams& scenario, Controller* controller,
-             const RotorCommandSchedule* commands);
-  // The replayed command of step n_ (advances replay_row_).
-  void ApplyReplayCommand(double t);
+  Simulation(const ScenarioParams& scenario, std::unique_ptr<Controller> owned,
+             Controller* external, const RotorCommandSchedule* commands);
+  void ResetState();
+  enum class TickPhase { kEnded, kControl, kNoControl };
+  // The physics tick up to the controller's input on an inner tick (kControl: the command is due),
+  // the command's mixing, and the rest of the tick. Tick() is the three in a row.
+  TickPhase BeginTick(SimLog& log);
+  void ApplyMix();
+  bool FinishTick(SimLog& log);
+  // The controller's command, its cost recorded for M9.
+  Command TimedCompute();
+  // Step API: up to the next control tick (or the end), then the observation there.
+  void AdvanceToControlTick();
+  void FillObservation();
+  void RequireOwned(const char* what) const;
+  // Rotor-speed commands clipped to the airframe's limits, with the thrusts and the achieved
+  // command of the nominal rotor map (StepRotorSpeeds and a replay).
+  MixerOutput MixRotorSpeeds(const Vec4& rotor_speeds) const;
+  // A replay's mix for the tick at t (advances replay_row_).
+  void MixReplayCommand(double t);
   // Loads the battery with the rotors' shaft power at t_n and caps the rotor command at its limit.
   void ApplyBattery();
   void Finish(SimExit exit, DivergenceReason reason, double t, SimLog& log);
-  // `trig` is CalcEulerTrig of the current state's angles.
   // `trig` is CalcEulerTrig of the current state's angles; aero_ holds what the aerodynamics and
   // the ground add at the state.
   void LogRow(SimLog& log, double t, const StateVector& xdot, const EulerTrig& trig);
@@ -145,8 +229,9 @@ class Simulation {
   void UpdateMotorModel();
 
   ScenarioParams scenario_;
-  Controller* controller_;                // null in a replay
-  const RotorCommandSchedule* commands_;  // null in a closed loop
+  std::unique_ptr<Controller> owned_controller_;  // the step API's
+  Controller* controller_;                        // null in a replay
+  const RotorCommandSchedule* commands_;          // null in a closed loop
   QuadrotorParams controller_model_;
   ResolvedEstimation resolved_;
   QuadrotorPlant plant_;
@@ -199,6 +284,11 @@ class Simulation {
   // Logged rows not yet appended to the log.
   std::array<LogRowValues, SimLog::kBlockRows> staged_;
   std::size_t staged_rows_ = 0;
+  // Step API state.
+  bool owning_ = false;
+  std::unique_ptr<SimLog> owned_log_;
+  Observation observation_;
+  double step_wall_s_ = 0.0;
 };
 
 // The controller's context for a scenario: its airframe model (the nominal airframe under any D5

@@ -440,12 +440,14 @@ TEST(Battery, ValidateNamesTheKeys) {
   b.capacity_mAh = -1.0;
   b.initial_soc = 1.5;
   b.efficiency = 0.0;
-  b.ocv_per_cell_V[4] = 3.0;  // below [3]
   const ValidationIssues issues = b.Validate();
-  for (const char* key :
-       {"cell_count", "capacity_mAh", "initial_soc", "efficiency", "ocv_per_cell_V[4]"}) {
+  for (const char* key : {"cell_count", "capacity_mAh", "initial_soc", "efficiency"}) {
     EXPECT_TRUE(HasKey(issues, key)) << key;
   }
+  // The curve's shape is checked once every value is in its range.
+  BatteryParams falling;
+  falling.ocv_per_cell_V[4] = 3.0;  // below [3]
+  EXPECT_TRUE(HasKey(falling.Validate(), "ocv_per_cell_V[4]"));
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "rotorlab/control/pid_params.h"
+
 namespace rotorlab {
 namespace {
 

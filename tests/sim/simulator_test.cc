@@ -174,10 +174,10 @@ TEST(Simulator, ResetReproducesTheRun) {
   auto controller = MakeScenarioController(s);
   Simulation sim(s, *controller);
   SimLog a(LogCapacity(s)), b(LogCapacity(s));
-  while (sim.Step(a)) {
+  while (sim.Tick(a)) {
   }
   sim.Reset();
-  while (sim.Step(b)) {
+  while (sim.Tick(b)) {
   }
   EXPECT_TRUE(BitwiseEqual(a, b));
 }
@@ -205,16 +205,15 @@ TEST(Simulator, EveryControllerFliesEveryLayout) {
       0.05, -0.26, 0.01,                        //
       -0.24, -0.05, 0.0,                        //
       -0.02, 0.21, -0.01;
-  for (const auto& entry : ControllerRegistry()) {
+  for (const ControllerKind* kind : ControllerKinds()) {
     for (const QuadrotorParams& airframe : {x, skewed}) {
-      SCOPED_TRACE(std::string(entry.name) + " " +
-                   std::string(RotorLayoutName(airframe.rotor_layout)));
+      SCOPED_TRACE(kind->name + " " + std::string(RotorLayoutName(airframe.rotor_layout)));
       ScenarioParams s;
       s.estimation.state_source = StateSource::kTruth;
       s.horizon_s = 15.0;
       s.airframe = airframe;
       s.trajectory = HoverParams{};
-      s.controller = entry.defaults;
+      s.controller = ControllerConfig(kind->name);
       ASSERT_TRUE(s.Validate().empty()) << FormatIssue(s.Validate().front());
       SimResult r;
       const SimLog log = RunScenario(s, &r);
