@@ -558,6 +558,10 @@ void Simulation::FillObservation() {
                        WrapAngle(x_[state_index::kEuler + 2]));
   o.truth.w_B = BodyRate(x_);
   o.truth.rotor_speed = RotorSpeed(x_);
+  if (battery_on_) {
+    o.truth.battery_voltage_V = battery_.state().voltage_V;
+    o.truth.battery_soc = battery_.state().soc;
+  }
 }
 
 const Observation& Simulation::Reset(std::optional<std::uint64_t> seed) {

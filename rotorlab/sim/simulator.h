@@ -41,6 +41,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -101,6 +102,9 @@ struct TruthState {
   Vec3 euler = Vec3::Zero();        // (phi, theta, psi) rad, psi wrapped to (-pi, pi]
   Vec3 w_B = Vec3::Zero();          // rad/s
   Vec4 rotor_speed = Vec4::Zero();  // Omega_i rad/s
+  // The battery's terminal voltage [V] and state of charge, as logged (NaN without a battery).
+  double battery_voltage_V = std::numeric_limits<double>::quiet_NaN();
+  double battery_soc = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The sensors' latest readings at a control tick (sensors/README.md).
@@ -156,7 +160,8 @@ class Simulation {
   const Observation& Step();
   // `periods` control periods with the caller's command held: U1 [N] and the body torques [N m]
   // through the mixer (clipped to the rotors' limits like any controller's), or the four rotor
-  // speeds [rad/s] (clipped to the airframe's rotor-speed limits). A non-finite command or fewer
+  // speeds [rad/s] (clipped to the airframe's rotor-speed limits; with a battery, every physics
+  // tick caps them at its voltage's limit as it does a controller's). A non-finite command or fewer
   // than one period throws std::invalid_argument and nothing is integrated. Once done(), the
   // observation stays that of the last tick.
   const Observation& Step(const Command& command, int periods = 1);

@@ -119,7 +119,11 @@ TEST_F(Replay, MatchesRotorPyFlightForFlight) {
     note("psi", WrapPi(log["psi"][k] - std::atan2(r21, r11)));
   }
   std::string report;
-  for (const auto& [name, d] : worst) report += " " + name + " " + std::to_string(d);
+  char buffer[64];
+  for (const auto& [name, d] : worst) {
+    std::snprintf(buffer, sizeof buffer, " %s %.2e", name.c_str(), d);
+    report += buffer;
+  }
   RecordProperty("largest_differences", report);
   std::printf("largest differences to RotorPy:%s\n", report.c_str());
 

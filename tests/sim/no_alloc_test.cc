@@ -250,6 +250,30 @@ TEST(NoAllocation, AeroGroundEffectBatteryAndAnyLayout) {
   ExpectNoAllocationInSteps(s);
 }
 
+// The step API's Step(), Step(command) and StepRotorSpeeds with the aerodynamics, ground effect
+// and the battery on.
+TEST(NoAllocation, StepApiWithAeroGroundEffectAndBattery) {
+  ScenarioParams s;
+  s.horizon_s = 3.0;
+  s.airframe = HummingbirdAirframe();
+  s.aero.enabled = true;
+  s.ground_effect.enabled = true;
+  s.battery.enabled = true;
+  s.controller = ControllerConfig("dlsdf");
+  Simulation sim(s);
+  for (int i = 0; i < 100; ++i) sim.Step();
+  const Vec4 hover = Vec4::Constant(s.airframe.hover_rotor_speed());
+  const Command thrust{s.airframe.hover_thrust_N(), Vec3::Zero()};
+  testing::StartCountingAllocations();
+  while (!sim.done()) {
+    sim.Step();
+    sim.Step(thrust, 2);
+    sim.StepRotorSpeeds(hover, 2);
+  }
+  EXPECT_EQ(testing::StopCountingAllocations(), 0) << "heap allocations inside the step API";
+  EXPECT_EQ(sim.status().exit, SimExit::kCompleted);
+}
+
 TEST(NoAllocation, Replay) {
   ScenarioParams s;
   s.horizon_s = 3.0;

@@ -71,6 +71,50 @@ TEST(StepApi, RegisteredControllerGivesTheLogOfSimulate) {
   }
 }
 
+// The plant's aerodynamics, ground effect and battery act in the step API as in Simulate().
+TEST(StepApi, AeroGroundEffectAndBatteryGiveTheLogOfSimulate) {
+  ScenarioParams s = Helix("dlsdf");
+  s.aero.enabled = true;
+  s.ground_effect.enabled = true;
+  s.battery.enabled = true;
+  const SimLog reference = Reference(s);
+  Simulation sim(s);
+  while (!sim.done()) sim.Step();
+  EXPECT_TRUE(SameLog(sim.log(), reference));
+  EXPECT_NE(reference.at(3000, LogColumn::kAeroFx), 0.0);
+  EXPECT_LT(reference.at(3000, LogColumn::kBatterySoc), 1.0);
+  EXPECT_EQ(sim.observation().truth.battery_soc,
+            reference.at(reference.rows() - 1, LogColumn::kBatterySoc));
+}
+
+TEST(StepApi, TheBatteryCapsRotorSpeedsAndItsEmptyingEndsTheRun) {
+  ScenarioParams s = Helix("pd", 10.0);
+  s.disturbances.clear();
+  s.plant.motor_lag = false;  // the rotors at their command at once
+  s.battery.enabled = true;
+  s.battery.internal_resistance_ohm = 3.0;  // a hard sag under load
+  s.battery.capacity_mAh = 5.0;             // empty within seconds at full power
+  Simulation sim(s);
+  EXPECT_TRUE(std::isfinite(sim.observation().truth.battery_voltage_V));
+  const double omega_max = s.airframe.max_rotor_speed();
+  const double v_full = s.battery.cell_count * s.battery.ocv_per_cell_V[10];
+  int periods = 0;
+  while (!sim.done()) {
+    const Observation& obs = sim.StepRotorSpeeds(Vec4::Constant(omega_max));
+    if (sim.done()) break;
+    ++periods;
+    // The command asks for the airframe's top speed; the sagging pack allows less.
+    const double limit = omega_max * obs.truth.battery_voltage_V / v_full;
+    EXPECT_LE(obs.truth.rotor_speed.maxCoeff(), limit * (1.0 + 1e-12));
+    EXPECT_LT(obs.truth.rotor_speed.maxCoeff(), 0.95 * omega_max);
+    ASSERT_LT(periods, 5000) << "the battery never emptied";
+  }
+  EXPECT_EQ(sim.status().exit, SimExit::kBatteryEmpty);
+  EXPECT_GT(periods, 10);
+  EXPECT_LT(sim.status().end_time_s, s.horizon_s);
+  EXPECT_EQ(sim.Result().status.exit, SimExit::kBatteryEmpty);
+}
+
 TEST(StepApi, CallerSuppliedCommandsOfABuiltInGiveTheSameLog) {
   const ScenarioParams s = Helix("fsmc");
   const SimLog reference = Reference(s);
