@@ -3,7 +3,7 @@
 # a 1-cosine gust of 4 m/s along y at 40 s for 3 s, and light Dryden turbulence, all acting through
 # frame drag, rotor drag and translational lift (the wind's own linear drag is off).
 # Every controller flies it with its default gains (seed 1: dlsdf's steady-state error 0.06 m,
-# stsmc's 0.03 m; the ones without disturbance estimation, smc, fsmc, lqr, pd, se3, stay 0.5-1 m
+# stsmc's 0.03 m; the ones without disturbance estimation, smc, fsmc, lqr, pd, se3, stay 0.5-1.05 m
 # downwind, as the paper's narrative has it), except pid, whose default thrust floor (12 % of the
 # rotors' total) is above this airframe's hover thrust (thrust-to-weight 10): run it with
 # `--set controller.min_thrust_frac=0.02`. Format: docs/scenario-format.md.
