@@ -180,7 +180,7 @@ void QuadrotorParams::Declare(ParamDeclaration<QuadrotorParams>& d) {
       .Range({0.0, 1.0, true, false})
       .Doc("τ_m of the first-order motor lag");
   d.Field("rotor_layout", &P::rotor_layout, kRotorLayoutNames)
-      .Note("an invertible allocation (see below)")
+      .Note("the allocation from the geometry must be invertible")
       .Doc(
           "where the rotors are ([rotor layouts](conventions.md#rotor-layouts)): `plus` "
           "r₁ = (l, 0, 0), r₂ = (0, −l, 0), r₃ = (−l, 0, 0), r₄ = (0, l, 0) (the paper's); `x` "
