@@ -6,10 +6,12 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rotorlab/experiment/experiment_plan.h"
 #include "rotorlab/sim/scenario.h"
+#include "rotorlab/sim/simulator.h"
 
 namespace rotorlab::cli {
 
@@ -21,6 +23,7 @@ void RegisterList(CLI::App& app, int& exit_code);
 void RegisterDescribe(CLI::App& app, int& exit_code);
 void RegisterValidate(CLI::App& app, int& exit_code);
 void RegisterSimulate(CLI::App& app, int& exit_code);
+void RegisterReplay(CLI::App& app, int& exit_code);
 void RegisterAnalyze(CLI::App& app, int& exit_code);
 void RegisterExportFll(CLI::App& app, int& exit_code);
 void RegisterRun(CLI::App& app, int& exit_code);
@@ -39,6 +42,10 @@ int WriteExperimentReport(const std::string& dir, int jobs, const std::string& g
 // names a different controller than the file. Throws ConfigError for bad input.
 ScenarioParams LoadScenarioWithController(const std::string& file, const std::string& controller,
                                           const std::vector<std::string>& overrides);
+
+// One line on stderr when a run of `simulate` or `replay` ended before its horizon (diverged or the
+// battery emptied): a result, not an error (cmd_simulate.cc).
+void PrintEarlyEnd(std::string_view scenario_name, const SimResult& result);
 
 // --seeds N >= 1 and --jobs N >= 0 (0: all cores); throws ConfigError naming the flag.
 void CheckSeedsAndJobs(const std::optional<int>& seeds, int jobs);

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "rotorlab/config/config_error.h"
+#include "rotorlab/config/read_text.h"
 #include "rotorlab/config/yaml_text.h"
 #include "rotorlab/core/params.h"
 
@@ -623,21 +624,7 @@ ScenarioParams ParseScenario(std::string_view yaml_text, std::string_view source
 
 ScenarioParams LoadScenarioFile(const std::filesystem::path& path,
                                 const std::vector<std::string>& overrides) {
-  const std::string source = path.string();
-  std::FILE* file = std::fopen(source.c_str(), "rb");
-  if (file == nullptr) {
-    throw ConfigError(source, 0, "", fmt::format("cannot read: {}", std::strerror(errno)));
-  }
-  std::string text;
-  char buffer[65536];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, n);
-  const bool failed = std::ferror(file) != 0;
-  const int error = errno;
-  std::fclose(file);
-  if (failed)
-    throw ConfigError(source, 0, "", fmt::format("cannot read: {}", std::strerror(error)));
-  return ParseScenario(text, source, overrides);
+  return ParseScenario(config_internal::ReadTextFile(path), path.string(), overrides);
 }
 
 }  // namespace rotorlab

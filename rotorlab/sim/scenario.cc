@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "rotorlab/control/controller_registry.h"
+#include "rotorlab/control/pid_params.h"
 #include "rotorlab/control/sliding_mode_params.h"
 #include "rotorlab/disturbance/disturbance_registry.h"
 
@@ -227,6 +228,10 @@ void ScenarioParams::Declare(ParamDeclaration<ScenarioParams>& d) {
        })
       .Doc("the vehicle");
   d.Field("plant", &P::plant).Doc("truth model options");
+  d.Field("aero", &P::aero).Doc("the plant's rotor and frame aerodynamics (off by default)");
+  d.Field("ground_effect", &P::ground_effect)
+      .Doc("ground effect on the rotors' thrust (off by default)");
+  d.Field("battery", &P::battery).Doc("a battery, its voltage sag and charge (off by default)");
   d.Field("rates", &P::rates).Doc("loop rates");
   d.Field("initial", &P::initial).Doc("initial condition");
   d.Field("trajectory", &P::trajectory).Doc("the reference");
@@ -268,6 +273,28 @@ ValidationIssues ScenarioParams::Validate() const {
     out.push_back({"controller.adaptation.enabled", "true",
                    "needs a disturbance observer (estimation.observer.kind is none for this "
                    "controller; set it to eso or acceleration)"});
+  }
+  // PID's thrust limits are fractions of the rotors' total (PX4's convention): on an airframe with
+  // a large thrust-to-weight ratio (the Hummingbird's is 10) the default floor is above the hover
+  // thrust and the vehicle could never descend.
+  if (const auto* pid = controller.As<PidParams>()) {
+    const double total = 4.0 * airframe.max_rotor_thrust_N;
+    const double hover = airframe.hover_thrust_N();
+    if (pid->min_thrust_frac * total >= hover) {
+      out.push_back(
+          {"controller.min_thrust_frac", FormatNumber(pid->min_thrust_frac),
+           fmt::format("must be below m g / (4 airframe.max_rotor_thrust_N) = {:.4g}: "
+                       "the thrust floor {:.4g} N is not below the hover thrust {:.4g} N, "
+                       "so the vehicle could not descend",
+                       hover / total, pid->min_thrust_frac * total, hover)});
+    }
+    if (pid->max_thrust_frac * total <= hover) {
+      out.push_back({"controller.max_thrust_frac", FormatNumber(pid->max_thrust_frac),
+                     fmt::format("must be above m g / (4 airframe.max_rotor_thrust_N) = {:.4g}: "
+                                 "the thrust ceiling {:.4g} N is not above the hover thrust "
+                                 "{:.4g} N, so the vehicle could not climb",
+                                 hover / total, pid->max_thrust_frac * total, hover)});
+    }
   }
   if (sensors.lidar_enabled && TicksPer(rates.outer_hz, sensors.lidar_hz) == 0) {
     out.push_back({"sensors.lidar_hz", FormatNumber(sensors.lidar_hz),

@@ -23,6 +23,8 @@ const char* SimExitName(SimExit exit) {
       return "completed";
     case SimExit::kDiverged:
       return "diverged";
+    case SimExit::kBatteryEmpty:
+      return "battery_empty";
   }
   return "unknown";
 }
@@ -62,19 +64,24 @@ std::size_t LogCapacity(const ScenarioParams& scenario) {
 }
 
 Simulation::Simulation(const ScenarioParams& scenario, Controller& controller)
-    : Simulation(scenario, nullptr, &controller) {}
+    : Simulation(scenario, nullptr, &controller, nullptr) {}
+
+Simulation::Simulation(const ScenarioParams& scenario, const RotorCommandSchedule& commands)
+    : Simulation(scenario, nullptr, nullptr, &commands) {}
 
 Simulation::Simulation(const ScenarioParams& scenario)
-    : Simulation(scenario, MakeScenarioController(scenario), nullptr) {}
+    : Simulation(scenario, MakeScenarioController(scenario), nullptr, nullptr) {}
 
 Simulation::Simulation(const ScenarioParams& scenario, std::unique_ptr<Controller> owned,
-                       Controller* external)
+                       Controller* external, const RotorCommandSchedule* commands)
     : scenario_(scenario),
       owned_controller_(std::move(owned)),
       controller_(external != nullptr ? external : owned_controller_.get()),
+      commands_(commands),
       controller_model_(MakeControllerContext(scenario).model),
       resolved_(ResolveEstimation(scenario)),
-      plant_(scenario.airframe, ResolvedPlantOptions(scenario)),
+      plant_(scenario.airframe, ResolvedPlantOptions(scenario), scenario.aero,
+             scenario.ground_effect),
       mixer_(controller_model_),
       sensors_(scenario.sensors, MakeSensorRates(scenario.rates)),
       estimator_(scenario.estimation.position_estimator, 0.0),
@@ -90,14 +97,20 @@ Simulation::Simulation(const ScenarioParams& scenario, std::unique_ptr<Controlle
       log_every_(scenario.rates.log_every()),
       motor_decay_(controller_model_.motor_time_constant_s > 0.0
                        ? std::exp(-inner_dt_ / controller_model_.motor_time_constant_s)
-                       : 0.0) {
+                       : 0.0),
+      battery_(scenario.battery),
+      battery_on_(scenario.battery.enabled),
+      aero_outputs_(plant_.rotor_model() != RotorModel::kPaper &&
+                    plant_.rotor_model() != RotorModel::kGeometry),
+      max_rotor_speed_(scenario.airframe.max_rotor_speed()),
+      min_rotor_speed_(scenario.airframe.min_rotor_speed()) {
   for (std::size_t i = 0; i < scenario.disturbances.size(); ++i) {
     auto d = MakeDisturbance(scenario.disturbances[i], scenario.airframe, static_cast<int>(i));
     if (d) disturbances_.push_back(std::move(d));
   }
   controller_ns_.resize(static_cast<std::size_t>(total_steps_ / inner_every_ + 2));
   ResetState();
-  if (external == nullptr) {
+  if (external == nullptr && commands == nullptr) {
     owning_ = true;
     owned_log_ = std::make_unique<SimLog>();
     owned_log_->Reserve(LogCapacity(scenario));
@@ -123,7 +136,10 @@ void Simulation::ResetState() {
   sensors_.Reset(scenario_.seed);
   estimator_.Reset(0.0);
   observers_.Reset();
-  controller_->Reset();
+  if (controller_ != nullptr) controller_->Reset();
+  battery_.Reset();
+  aero_ = PlantAeroOutputs{};
+  replay_row_ = 0;
 
   x_ = plant_.HoverState();
   const auto& ic = scenario_.initial;
@@ -232,7 +248,13 @@ void Simulation::UpdateMotorModel() {
   applied_hat_ = mixer_.Forward(rotor_speed_hat_);
 }
 
+StateVector Simulation::DerivativeForStep(const EulerTrig& trig, bool log_tick) {
+  if (log_tick && aero_outputs_) return plant_.CalcDerivatives(x_, input_, trig, aero_);
+  return plant_.CalcDerivatives(x_, input_, trig);
+}
+
 void Simulation::LogRow(SimLog& log, double t, const StateVector& xdot, const EulerTrig& trig) {
+  const PlantAeroOutputs& aero = aero_;
   if (log.rows() + staged_rows_ >= log.capacity()) return;
   LogRowValues& row = staged_[staged_rows_];
   const ChannelDisturbance d = CalcChannelDisturbance(x_, xdot, controller_model_, trig);
@@ -299,6 +321,15 @@ void Simulation::LogRow(SimLog& log, double t, const StateVector& xdot, const Eu
   row.Set(LogColumn::kGpsY, gps.y());
   row.Set(LogColumn::kGpsZ, gps.z());
   row.Set(LogColumn::kSaturated, mix_.saturated ? 1.0 : 0.0);
+  row.Set(LogColumn::kAeroFx, aero.force_B.x());
+  row.Set(LogColumn::kAeroFy, aero.force_B.y());
+  row.Set(LogColumn::kAeroFz, aero.force_B.z());
+  row.Set(LogColumn::kAeroMx, aero.moment_B.x());
+  row.Set(LogColumn::kAeroMy, aero.moment_B.y());
+  row.Set(LogColumn::kAeroMz, aero.moment_B.z());
+  row.Set(LogColumn::kGroundEffect, aero.ground_effect_factor);
+  row.Set(LogColumn::kBatteryVoltage, battery_on_ ? battery_.state().voltage_V : kNaN);
+  row.Set(LogColumn::kBatterySoc, battery_on_ ? battery_.state().soc : kNaN);
   if (++staged_rows_ == staged_.size()) AppendStagedRows(log);
 }
 
@@ -320,7 +351,7 @@ Simulation::TickPhase Simulation::BeginTick(SimLog& log) {
     // Final sample at t = T with the inputs of the last step.
     if (log_phase_ == 0) {
       const EulerTrig trig = CalcEulerTrig(Euler(x_));
-      LogRow(log, t, plant_.CalcDerivatives(x_, input_, trig), trig);
+      LogRow(log, t, DerivativeForStep(trig, true), trig);
     }
     FlushLog(log);
     status_.exit = SimExit::kCompleted;
@@ -398,13 +429,15 @@ void Simulation::ApplyMix() {
 
 bool Simulation::FinishTick(SimLog& log) {
   const double t = time();
+  if (battery_on_) ApplyBattery();
   ApplyInstantRotors(plant_, x_, input_);
   // The derivative at t_n with this step's inputs: the log's d_* and the accelerometer average use
   // it, and it is RK4's first stage. The three share one evaluation of the attitude's sin and cos.
   const EulerTrig trig = CalcEulerTrig(Euler(x_));
   // (A local, built in place: copying the returned vector into a member reloaded it at once, over
   // its still-pending stores.)
-  const StateVector xdot_start = plant_.CalcDerivatives(x_, input_, trig);
+  // On a log tick the same evaluation gives the logged aerodynamic force and moment.
+  const StateVector xdot_start = DerivativeForStep(trig, log_phase_ == 0);
 
   // 5. Log.
   if (log_phase_ == 0) LogRow(log, t, xdot_start, trig);
@@ -418,11 +451,11 @@ bool Simulation::FinishTick(SimLog& log) {
   }
   const DivergenceReason reason = CheckDivergence(next);
   if (reason != DivergenceReason::kNone) {
-    FlushLog(log);
-    status_.exit = SimExit::kDiverged;
-    status_.reason = reason;
-    status_.end_time_s = t;
-    status_.steps = n_;
+    Finish(SimExit::kDiverged, reason, t, log);
+    return false;
+  }
+  if (battery_on_ && !battery_.Drain(h_)) {
+    Finish(SimExit::kBatteryEmpty, DivergenceReason::kNone, t, log);
     return false;
   }
   x_ = next;
@@ -433,10 +466,55 @@ bool Simulation::FinishTick(SimLog& log) {
   return true;
 }
 
+void Simulation::Finish(SimExit exit, DivergenceReason reason, double t, SimLog& log) {
+  FlushLog(log);
+  status_.exit = exit;
+  status_.reason = reason;
+  status_.end_time_s = t;
+  status_.steps = n_;
+}
+
+void Simulation::ApplyBattery() {
+  const Vec4 omega = RotorSpeed(x_);
+  const Vec4 w_eff = input_.effects.rotor_effectiveness.cwiseProduct(omega.cwiseAbs2());
+  // Shaft power sum Q_i |Omega_i| with Q_i = eta_i K_d Omega_i^2.
+  battery_.Load(scenario_.airframe.drag_coeff * w_eff.dot(omega.cwiseAbs()));
+  input_.rotor_speed_cmd =
+      mix_.rotor_speed_cmd.cwiseMin(max_rotor_speed_ * battery_.SpeedLimitFactor());
+}
+
+MixerOutput Simulation::MixRotorSpeeds(const Vec4& rotor_speeds) const {
+  // The rotors' own limits: the true airframe's, whatever the controller's model says.
+  MixerOutput mixed;
+  mixed.rotor_speed_cmd = rotor_speeds.cwiseMax(min_rotor_speed_).cwiseMin(max_rotor_speed_);
+  mixed.saturated = mixed.rotor_speed_cmd != rotor_speeds;
+  mixed.rotor_thrust_N = controller_model_.thrust_coeff * mixed.rotor_speed_cmd.array().square();
+  mixed.achieved = mixer_.Forward(mixed.rotor_speed_cmd);
+  return mixed;
+}
+
+void Simulation::MixReplayCommand(double t) {
+  const RotorCommandSchedule& c = *commands_;
+  const double tol = RotorCommandSchedule::kTimeTolerance * h_;
+  const std::size_t row = replay_row_;
+  while (replay_row_ + 1 < c.size() && c.t_s[replay_row_ + 1] <= t + tol) ++replay_row_;
+  // A row is mixed once, when it takes effect (and at t = 0).
+  if (replay_row_ != row || n_ == 0) mix_ = MixRotorSpeeds(c.command_radps[replay_row_]);
+}
+
 bool Simulation::Tick(SimLog& log) {
   const TickPhase phase = BeginTick(log);
   if (phase == TickPhase::kEnded) return false;
-  if (phase == TickPhase::kControl) {
+  if (commands_ != nullptr) {
+    // Open loop: the schedule's command on every physics tick; the controller-side motor model and
+    // the tick counts on inner ticks, as with a controller.
+    MixReplayCommand(time());
+    if (phase == TickPhase::kControl) {
+      ApplyMix();
+    } else {
+      input_.rotor_speed_cmd = mix_.rotor_speed_cmd;
+    }
+  } else if (phase == TickPhase::kControl) {
     mix_ = mixer_.Mix(TimedCompute());
     ApplyMix();
   }
@@ -480,6 +558,10 @@ void Simulation::FillObservation() {
                        WrapAngle(x_[state_index::kEuler + 2]));
   o.truth.w_B = BodyRate(x_);
   o.truth.rotor_speed = RotorSpeed(x_);
+  if (battery_on_) {
+    o.truth.battery_voltage_V = battery_.state().voltage_V;
+    o.truth.battery_soc = battery_.state().soc;
+  }
 }
 
 const Observation& Simulation::Reset(std::optional<std::uint64_t> seed) {
@@ -553,14 +635,7 @@ const Observation& Simulation::StepRotorSpeeds(const Vec4& rotor_speeds, int per
         rotor_speeds[0], rotor_speeds[1], rotor_speeds[2], rotor_speeds[3]));
   }
   const auto start = std::chrono::steady_clock::now();
-  // The rotors' own limits: the true airframe's, whatever the controller's model says.
-  const double lo = scenario_.airframe.min_rotor_speed();
-  const double hi = scenario_.airframe.max_rotor_speed();
-  MixerOutput mixed;
-  mixed.rotor_speed_cmd = rotor_speeds.cwiseMax(lo).cwiseMin(hi);
-  mixed.saturated = mixed.rotor_speed_cmd != rotor_speeds;
-  mixed.rotor_thrust_N = controller_model_.thrust_coeff * mixed.rotor_speed_cmd.array().square();
-  mixed.achieved = mixer_.Forward(mixed.rotor_speed_cmd);
+  const MixerOutput mixed = MixRotorSpeeds(rotor_speeds);
   for (int k = 0; k < periods && !done(); ++k) {
     mix_ = mixed;
     ApplyMix();
@@ -614,6 +689,17 @@ SimResult Simulation::Result() const {
 SimResult Simulate(const ScenarioParams& scenario, Controller& controller, SimLog& log) {
   log.Reserve(LogCapacity(scenario));
   Simulation sim(scenario, controller);
+  const auto start = std::chrono::steady_clock::now();
+  while (sim.Tick(log)) {
+  }
+  const auto stop = std::chrono::steady_clock::now();
+  return Summarize(sim, std::chrono::duration<double>(stop - start).count());
+}
+
+SimResult Replay(const ScenarioParams& scenario, const RotorCommandSchedule& commands,
+                 SimLog& log) {
+  log.Reserve(LogCapacity(scenario));
+  Simulation sim(scenario, commands);
   const auto start = std::chrono::steady_clock::now();
   while (sim.Tick(log)) {
   }

@@ -16,13 +16,21 @@
 // controller sees their output or the truth. With the estimator as state source the controller
 // sees p̂, v̂ (PE), η̃ (AHRS) and ω̃ (gyro); before the PE's first fix (GPS latency or an outage at
 // take-off) it sees the launch position and velocity of the initial condition.
-// After each step the state is checked for divergence (spec §2.3); a diverged run stops with the
-// reason and time and never logs a non-finite state. Everything is allocated in the constructor:
-// Tick() and the Step*() of the step API allocate nothing and do no I/O.
+// With a battery (scenario `battery`), every physics tick loads it with the rotors' shaft power at
+// t_n, caps the rotor commands at the speed limit its terminal voltage allows, and after the tick
+// draws its current; a run whose charge reaches zero ends with exit battery_empty (in Tick() and
+// the step API alike). After each step the state is checked for divergence (spec §2.3); a diverged
+// run stops with the reason and time and never logs a non-finite state. Everything is allocated in
+// the constructor: Tick() and the Step*() of the step API allocate nothing and do no I/O.
 //
-// Two ways to drive it:
+// Three ways to drive it:
 //   - Tick(log), one physics tick with the controller given to the constructor acting on inner
 //     ticks: Simulate() runs a whole scenario this way;
+//   - Tick(log) open loop (the constructor with a RotorCommandSchedule, `rotorlab replay`): no
+//     controller; on every physics tick the rotor commands are the schedule's row at t_n, clipped
+//     to the airframe's rotor-speed limits and mixed as StepRotorSpeeds mixes them (Û and the
+//     logged U1..U4 are the nominal rotor map of them); the sensors, the estimator and the observer
+//     run as usual. Replay() runs a whole scenario this way;
 //   - the step API: Simulation(scenario) owns the scenario's registered controller and its log,
 //     and the caller advances it one control period (inner-loop tick) at a time, either letting
 //     that controller act (Step()) or supplying the command itself: U1 and the body torques
@@ -33,6 +41,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -42,17 +51,20 @@
 #include "rotorlab/core/sim_log.h"
 #include "rotorlab/core/state.h"
 #include "rotorlab/disturbance/disturbance.h"
+#include "rotorlab/dynamics/battery.h"
 #include "rotorlab/dynamics/mixer.h"
 #include "rotorlab/dynamics/plant.h"
 #include "rotorlab/estimation/disturbance_observer_bank.h"
 #include "rotorlab/estimation/position_estimator.h"
 #include "rotorlab/sensors/sensor_suite.h"
+#include "rotorlab/sim/replay.h"
 #include "rotorlab/sim/scenario.h"
 #include "rotorlab/trajectory/trajectory.h"
 
 namespace rotorlab {
 
-enum class SimExit { kRunning, kCompleted, kDiverged };
+// kBatteryEmpty: the battery's charge reached zero before the horizon.
+enum class SimExit { kRunning, kCompleted, kDiverged, kBatteryEmpty };
 const char* SimExitName(SimExit exit);
 
 struct SimStatus {
@@ -90,6 +102,9 @@ struct TruthState {
   Vec3 euler = Vec3::Zero();        // (phi, theta, psi) rad, psi wrapped to (-pi, pi]
   Vec3 w_B = Vec3::Zero();          // rad/s
   Vec4 rotor_speed = Vec4::Zero();  // Omega_i rad/s
+  // The battery's terminal voltage [V] and state of charge, as logged (NaN without a battery).
+  double battery_voltage_V = std::numeric_limits<double>::quiet_NaN();
+  double battery_soc = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The sensors' latest readings at a control tick (sensors/README.md).
@@ -118,6 +133,10 @@ class Simulation {
   // mixer, trajectory and disturbances and resets to t = 0. `controller` acts in Tick() and must
   // outlive the simulation.
   Simulation(const ScenarioParams& scenario, Controller& controller);
+  // Open loop: the scenario's plant flown with `commands` (kept by reference: it must outlive the
+  // simulation); the scenario's controller is not used. The schedule must cover [0, horizon]
+  // (config/command_reader.h checks it).
+  Simulation(const ScenarioParams& scenario, const RotorCommandSchedule& commands);
   // The step API: builds the scenario's registered controller (scenario.controller) and a log for
   // the whole horizon, and stops at the first control tick (t = 0).
   explicit Simulation(const ScenarioParams& scenario);
@@ -126,11 +145,11 @@ class Simulation {
   // Reset(std::nullopt)).
   void Reset();
 
-  // One physics tick. Returns false once the run has ended (horizon reached or diverged); the final
-  // sample at t = T is logged when the horizon is reached. Rows reach `log` in blocks of
-  // SimLog::kBlockRows (sim_log.h says why): all of them are there once Tick() has returned false;
-  // mid-run, FlushLog(log) writes the ones still held (and fences the streamed ones, for a reader
-  // on another thread). Reset() drops rows still held.
+  // One physics tick. Returns false once the run has ended (horizon reached, diverged or the
+  // battery empty); the final sample at t = T is logged when the horizon is reached. Rows reach
+  // `log` in blocks of SimLog::kBlockRows (sim_log.h says why): all of them are there once Tick()
+  // has returned false; mid-run, FlushLog(log) writes the ones still held (and fences the streamed
+  // ones, for a reader on another thread). Reset() drops rows still held.
   bool Tick(SimLog& log);
   void FlushLog(SimLog& log);
 
@@ -141,13 +160,14 @@ class Simulation {
   const Observation& Step();
   // `periods` control periods with the caller's command held: U1 [N] and the body torques [N m]
   // through the mixer (clipped to the rotors' limits like any controller's), or the four rotor
-  // speeds [rad/s] (clipped to the airframe's rotor-speed limits). A non-finite command or fewer
+  // speeds [rad/s] (clipped to the airframe's rotor-speed limits; with a battery, every physics
+  // tick caps them at its voltage's limit as it does a controller's). A non-finite command or fewer
   // than one period throws std::invalid_argument and nothing is integrated. Once done(), the
   // observation stays that of the last tick.
   const Observation& Step(const Command& command, int periods = 1);
   const Observation& StepRotorSpeeds(const Vec4& rotor_speeds, int periods = 1);
   const Observation& observation() const { return observation_; }
-  // The run has ended (horizon reached or diverged): status() says which.
+  // The run has ended (horizon reached, diverged or the battery empty): status() says which.
   bool done() const { return status_.exit != SimExit::kRunning; }
   // Whether the last applied command was clipped by the mixer or the rotor-speed limits.
   bool last_command_saturated() const { return mix_.saturated; }
@@ -172,10 +192,12 @@ class Simulation {
   // What the controller saw on the last inner tick, and the applied input Û of the motor model.
   const ControlInput& last_control_input() const { return control_input_; }
   const Command& applied_input_estimate() const { return applied_hat_; }
+  // The battery after the last step (nullptr without one).
+  const Battery* battery() const { return battery_on_ ? &battery_ : nullptr; }
 
  private:
   Simulation(const ScenarioParams& scenario, std::unique_ptr<Controller> owned,
-             Controller* external);
+             Controller* external, const RotorCommandSchedule* commands);
   void ResetState();
   enum class TickPhase { kEnded, kControl, kNoControl };
   // The physics tick up to the controller's input on an inner tick (kControl: the command is due),
@@ -189,8 +211,20 @@ class Simulation {
   void AdvanceToControlTick();
   void FillObservation();
   void RequireOwned(const char* what) const;
-  // `trig` is CalcEulerTrig of the current state's angles.
+  // Rotor-speed commands clipped to the airframe's limits, with the thrusts and the achieved
+  // command of the nominal rotor map (StepRotorSpeeds and a replay).
+  MixerOutput MixRotorSpeeds(const Vec4& rotor_speeds) const;
+  // A replay's mix for the tick at t (advances replay_row_).
+  void MixReplayCommand(double t);
+  // Loads the battery with the rotors' shaft power at t_n and caps the rotor command at its limit.
+  void ApplyBattery();
+  void Finish(SimExit exit, DivergenceReason reason, double t, SimLog& log);
+  // `trig` is CalcEulerTrig of the current state's angles; aero_ holds what the aerodynamics and
+  // the ground add at the state.
   void LogRow(SimLog& log, double t, const StateVector& xdot, const EulerTrig& trig);
+  // The derivative at the current state; on a log tick of a plant with aerodynamics or ground
+  // effect it also updates aero_ (one evaluation for both).
+  StateVector DerivativeForStep(const EulerTrig& trig, bool log_tick);
   void AppendStagedRows(SimLog& log);
   void RunOuterEstimation(double t, const Vec3& f_B_true, const std::optional<double>& lidar_z);
   // The specific force the accelerometer sees at an outer tick: the mean over the period just
@@ -201,7 +235,8 @@ class Simulation {
 
   ScenarioParams scenario_;
   std::unique_ptr<Controller> owned_controller_;  // the step API's
-  Controller* controller_;
+  Controller* controller_;                        // null in a replay
+  const RotorCommandSchedule* commands_;          // null in a closed loop
   QuadrotorParams controller_model_;
   ResolvedEstimation resolved_;
   QuadrotorPlant plant_;
@@ -217,6 +252,12 @@ class Simulation {
   std::int64_t total_steps_;
   int inner_every_, outer_every_, log_every_;
   double motor_decay_;  // e^{-inner_dt/τ_m} of the controller-side motor model
+  Battery battery_;
+  bool battery_on_;
+  bool aero_outputs_;      // the plant's aerodynamics or ground effect are on
+  PlantAeroOutputs aero_;  // their force, moment and factor at the last logged state
+  double max_rotor_speed_, min_rotor_speed_;  // the airframe's limits (battery, replay)
+  std::size_t replay_row_ = 0;
 
   StateVector x_;
   PlantInput input_;
@@ -263,5 +304,7 @@ std::unique_ptr<Controller> MakeScenarioController(const ScenarioParams& scenari
 
 // Runs the whole scenario into `log` (reserved here) and measures wall time and controller cost.
 SimResult Simulate(const ScenarioParams& scenario, Controller& controller, SimLog& log);
+// The same, open loop: the scenario's plant flown with `commands` (no controller).
+SimResult Replay(const ScenarioParams& scenario, const RotorCommandSchedule& commands, SimLog& log);
 
 }  // namespace rotorlab

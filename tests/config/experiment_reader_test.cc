@@ -616,9 +616,9 @@ TEST(ReproduceExperiment, LoadsWithTheStudiesOfTheSpec) {
   EXPECT_EQ(names, (std::vector<std::string>{
                        "paper-comparison", "fair-comparison", "tuned-comparison", "paper-mode",
                        "trajectories", "transient", "robustness", "ablations", "dlsdf-variants",
-                       "sensing", "airframe", "baselines"}));
+                       "sensing", "airframe", "baselines", "aerodynamics"}));
   // Groups: 3 + 2 (smc-do, fsmc-do) + 5 tuned + 2 paper mode + 2x3 + 3 + 4x3 + 1 (dlsdf-no-do)
-  // + 3 dlsdf variants + 2 point-sampling + 3 realistic + 9 baselines.
+  // + 3 dlsdf variants + 2 point-sampling + 3 realistic + 9 baselines + 3 on s1-aero.
   std::set<std::pair<std::string, std::string>> implied;
   std::size_t listed = 0;
   for (const auto& study : plan.studies) {
@@ -629,8 +629,8 @@ TEST(ReproduceExperiment, LoadsWithTheStudiesOfTheSpec) {
     }
     listed += study.groups.size();
   }
-  EXPECT_EQ(implied.size(), 51u);
-  EXPECT_EQ(listed, 67u);  // S1 x dlsdf, smc, fsmc, ... are listed by several studies
+  EXPECT_EQ(implied.size(), 54u);
+  EXPECT_EQ(listed, 70u);  // S1 x dlsdf, smc, fsmc, ... are listed by several studies
   EXPECT_EQ(plan.groups.size(), implied.size());
   ASSERT_EQ(plan.runs.size(), plan.groups.size() * 10);
 
