@@ -362,7 +362,7 @@ void WriteScenarioFindings(std::string& out, const json& summary, const json& st
     out += fmt::format(
         "* {} of the {} pairs {} in the appendix (All pairwise findings) and in "
         "summary.json `findings`.\n",
-        left == 1 ? std::string("The other") : fmt::format("The other {}", left), pairs.size(),
+        left == 1 ? std::string("The one other") : fmt::format("The other {}", left), pairs.size(),
         left == 1 ? "is" : "are");
   }
   out += "\n";
