@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "commands.h"
-#include "rotorlab/config/builtin.h"
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/io/run_output.h"
@@ -40,38 +39,6 @@ ScenarioParams LoadWithOptions(const SimulateOptions& opt) {
 }
 
 }  // namespace
-
-namespace {
-
-// A scenario file, or the name of a shipped scenario (`rotorlab list scenarios`) when no file of
-// that name exists.
-ScenarioParams LoadScenarioSource(const std::string& source,
-                                  const std::vector<std::string>& overrides) {
-  if (!std::filesystem::exists(source)) {
-    if (const BuiltinText* builtin = FindBuiltinScenario(source)) {
-      return ParseScenario(builtin->yaml, fmt::format("builtin:{}", builtin->name), overrides);
-    }
-  }
-  return LoadScenarioFile(source, overrides);
-}
-
-}  // namespace
-
-ScenarioParams LoadScenarioWithController(const std::string& file, const std::string& controller,
-                                          const std::vector<std::string>& overrides) {
-  if (controller.empty() || ControllerName(LoadScenarioSource(file, {}).controller) == controller) {
-    return LoadScenarioSource(file, overrides);
-  }
-  if (FindController(controller) == nullptr) {
-    throw ConfigError(ConfigError::Location{"--controller", 0, "controller"},
-                      fmt::format("unknown controller '{}' (valid: {})", controller,
-                                  ControllerKind::Registry().NameList()));
-  }
-  // A different controller starts from its own defaults; --set may then tune it.
-  std::vector<std::string> all = {fmt::format("controller={{name: {}}}", controller)};
-  all.insert(all.end(), overrides.begin(), overrides.end());
-  return LoadScenarioSource(file, all);
-}
 
 void RegisterSimulate(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<SimulateOptions>();

@@ -35,11 +35,6 @@ void RegisterView(CLI::App& app, int& exit_code);
 // prints its errors (one line) and returns the exit code.
 int WriteExperimentReport(const std::string& dir, int jobs, const std::string& gnuplot, bool quiet);
 
-// Loads a scenario with --set overrides, switching to `controller` (with its defaults) when it
-// names a different controller than the file. Throws ConfigError for bad input.
-ScenarioParams LoadScenarioWithController(const std::string& file, const std::string& controller,
-                                          const std::vector<std::string>& overrides);
-
 // --seeds N >= 1 and --jobs N >= 0 (0: all cores); throws ConfigError naming the flag.
 void CheckSeedsAndJobs(const std::optional<int>& seeds, int jobs);
 

@@ -197,6 +197,8 @@ class ExperimentReader {
       plan_.studies.push_back(std::move(study));
     }
 
+    AddExtraControllers();
+
     if (const Entry* e = FindEntry(top, "baseline")) {
       const std::string baseline = ReadString(e->value, "baseline");
       if (!controllers_.contains(baseline)) {
@@ -223,6 +225,7 @@ class ExperimentReader {
       plan_.seeds.clear();
       for (int s = 1; s <= n; ++s) plan_.seeds.push_back(static_cast<std::uint64_t>(s));
     }
+    if (options_.seeds) SetExplicitSeeds(*options_.seeds);
 
     BuildGroupsAndRuns();
     return std::move(plan_);
@@ -613,6 +616,66 @@ class ExperimentReader {
                                    what, def.label, first.line, first.key));
     }
     return def.label;
+  }
+
+  // ---- what the caller adds ----
+
+  // ExperimentLoadOptions::seeds: explicit seeds, checked like the file's.
+  void SetExplicitSeeds(const std::vector<std::uint64_t>& seeds) {
+    if (options_.seed_count) {
+      throw ConfigError("seeds", 0, "", "give either a seed count or a list of seeds, not both");
+    }
+    if (seeds.empty()) throw ConfigError("seeds", 0, "", "the list of seeds is empty");
+    if (seeds.size() > kMaxSeedCount) {
+      throw ConfigError("seeds", 0, "",
+                        fmt::format("{} seeds: at most {}", seeds.size(), kMaxSeedCount));
+    }
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      if (seeds[i] < 1) {
+        throw ConfigError("seeds", 0, IndexKey("seeds", i),
+                          fmt::format("{} must be at least 1", seeds[i]));
+      }
+      if (std::find(seeds.begin(), seeds.begin() + static_cast<std::ptrdiff_t>(i), seeds[i]) !=
+          seeds.begin() + static_cast<std::ptrdiff_t>(i)) {
+        throw ConfigError("seeds", 0, IndexKey("seeds", i),
+                          fmt::format("seed {} is listed twice", seeds[i]));
+      }
+    }
+    plan_.seeds = seeds;
+  }
+
+  // ExperimentLoadOptions::extra_controllers: new labels, added to every study.
+  void AddExtraControllers() {
+    for (const ControllerDefinition& extra : options_.extra_controllers) {
+      const std::string key = JoinKey("controllers", extra.label);
+      if (!IsValidLabel(extra.label)) {
+        throw ConfigError("controllers", 0, key,
+                          fmt::format("label '{}' must be letters, digits, '.', '_' or '-', "
+                                      "starting with a letter or digit",
+                                      extra.label));
+      }
+      if (controllers_.contains(extra.label)) {
+        throw ConfigError("controllers", 0, key,
+                          fmt::format("'{}' is already a controller label of this experiment; "
+                                      "choose another label",
+                                      extra.label));
+      }
+      ControllerDef def;
+      def.label = extra.label;
+      def.origin = Origin{0, key};
+      if (extra.controller) {
+        if (FindController(*extra.controller) == nullptr) {
+          throw ConfigError("controllers", 0, key,
+                            fmt::format("unknown controller '{}'; valid names: {}",
+                                        *extra.controller, ControllerList()));
+        }
+        def.controller = extra.controller;
+        def.controller_origin = def.origin;
+      }
+      for (const std::string& text : extra.set) def.set.push_back(Override{text, def.origin, true});
+      Define(controllers_, std::move(def), "controller");
+      for (ExperimentStudy& study : plan_.studies) study.controllers.push_back(extra.label);
+    }
   }
 
   // ---- studies ----

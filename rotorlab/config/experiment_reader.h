@@ -7,6 +7,7 @@
 // line and the entry ("exp.yaml:7: controllers[1].set[0]: ..."), with the scenario reader's
 // message inside when a run's scenario is the problem.
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <span>
@@ -19,12 +20,6 @@
 
 namespace rotorlab {
 
-// What the command line adds to an experiment file.
-struct ExperimentLoadOptions {
-  std::optional<int> seed_count;       // --seeds N: replaces the file's seeds with 1..N (N >= 1)
-  std::vector<std::string> overrides;  // --set: applied to every run after the file's own
-};
-
 // A controller label as the experiment defines it (docs/experiment-format.md, "Controller
 // entries"): the controller it resets to (absent: the scenario's own) and its overrides in order,
 // a `file:` entry's contents read in. `rotorlab tune` writes its tuned controller from this.
@@ -32,6 +27,19 @@ struct ControllerDefinition {
   std::string label;
   std::optional<std::string> controller;
   std::vector<std::string> set;  // "dotted.key=value"
+};
+
+// What the command line (or the Python module's run_experiment) adds to an experiment file.
+struct ExperimentLoadOptions {
+  std::optional<int> seed_count;  // --seeds N: replaces the file's seeds with 1..N (N >= 1)
+  // Replaces the file's seeds with these (unique, each >= 1); errors name the source "seeds".
+  // Python's run_experiment(seeds=[...]). Not together with seed_count.
+  std::optional<std::vector<std::uint64_t>> seeds;
+  std::vector<std::string> overrides;  // --set: applied to every run after the file's own
+  // Extra controller labels, appended to every study's controllers (Python's
+  // run_experiment(controllers=...)); each label must be new to the experiment and each
+  // controller a registered name. Errors name the source "controllers" and the label.
+  std::vector<ControllerDefinition> extra_controllers;
 };
 
 // The expanded plan and the definitions of its controller labels (in label order).

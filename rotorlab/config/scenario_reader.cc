@@ -17,6 +17,7 @@
 #include <concepts>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <optional>
@@ -26,8 +27,10 @@
 #include <variant>
 #include <vector>
 
+#include "rotorlab/config/builtin.h"
 #include "rotorlab/config/config_error.h"
 #include "rotorlab/config/yaml_text.h"
+#include "rotorlab/control/controller_registry.h"
 #include "rotorlab/core/params.h"
 
 namespace rotorlab {
@@ -638,6 +641,34 @@ ScenarioParams LoadScenarioFile(const std::filesystem::path& path,
   if (failed)
     throw ConfigError(source, 0, "", fmt::format("cannot read: {}", std::strerror(error)));
   return ParseScenario(text, source, overrides);
+}
+
+ScenarioParams LoadScenarioSource(const std::string& file_or_name,
+                                  const std::vector<std::string>& overrides) {
+  if (!std::filesystem::exists(file_or_name)) {
+    if (const BuiltinText* builtin = FindBuiltinScenario(file_or_name)) {
+      return ParseScenario(builtin->yaml, fmt::format("builtin:{}", builtin->name), overrides);
+    }
+  }
+  return LoadScenarioFile(file_or_name, overrides);
+}
+
+ScenarioParams LoadScenarioWithController(const std::string& file_or_name,
+                                          const std::string& controller,
+                                          const std::vector<std::string>& overrides) {
+  if (controller.empty() ||
+      ControllerName(LoadScenarioSource(file_or_name, {}).controller) == controller) {
+    return LoadScenarioSource(file_or_name, overrides);
+  }
+  if (FindController(controller) == nullptr) {
+    throw ConfigError(ConfigError::Location{"--controller", 0, "controller"},
+                      fmt::format("unknown controller '{}' (valid: {})", controller,
+                                  ControllerKind::Registry().NameList()));
+  }
+  // A different controller starts from its own defaults; the overrides may then tune it.
+  std::vector<std::string> all = {fmt::format("controller={{name: {}}}", controller)};
+  all.insert(all.end(), overrides.begin(), overrides.end());
+  return LoadScenarioSource(file_or_name, all);
 }
 
 }  // namespace rotorlab

@@ -27,6 +27,19 @@ ScenarioParams LoadScenarioFile(const std::filesystem::path& path,
 ScenarioParams ParseScenario(std::string_view yaml_text, std::string_view source_name,
                              const std::vector<std::string>& overrides = {});
 
+// A scenario file, or the name of a shipped scenario (`rotorlab list scenarios`, builtin.h) when
+// no file of that name exists; errors name "builtin:NAME" for a shipped one.
+ScenarioParams LoadScenarioSource(const std::string& file_or_name,
+                                  const std::vector<std::string>& overrides = {});
+
+// The same, switched to `controller` with that controller's own defaults (then the overrides)
+// when it names a different controller than the scenario's: `rotorlab simulate --controller` and
+// the Python module's simulate(controller="name"). An empty `controller` keeps the scenario's; an
+// unknown one is a ConfigError naming "--controller".
+ScenarioParams LoadScenarioWithController(const std::string& file_or_name,
+                                          const std::string& controller,
+                                          const std::vector<std::string>& overrides);
+
 // The fully resolved scenario as YAML: every key of every section with its value (numbers in
 // shortest round-trip form), so ParseScenario(DumpScenarioYaml(s)) reproduces s exactly. Written
 // next to every run's output.
