@@ -10,8 +10,8 @@
 
 namespace rotorlab {
 
-RunRecord ExecuteRun(const RunSpec& run, SimLog& log) {
-  auto controller = MakeScenarioController(run.params);
+RunRecord ExecuteRun(const RunSpec& run, SimLog& log, const ControllerFactory& make_controller) {
+  auto controller = make_controller ? make_controller(run) : MakeScenarioController(run.params);
   const SimResult result = Simulate(run.params, *controller, log);
   RunRecord record;
   record.index = run.index;
@@ -54,12 +54,20 @@ std::vector<RunRecord> RunPlan(const ExperimentPlan& plan, const RunnerOptions& 
         run_index = todo[next++];
       }
       try {
-        RunRecord record = ExecuteRun(plan.runs[run_index], log);
+        RunRecord record = ExecuteRun(plan.runs[run_index], log, options.make_controller);
         const std::lock_guard<std::mutex> lock(mutex);
         if (on_done) on_done(record, log);
         records.push_back(std::move(record));
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mutex);
+        if (options.on_error) {
+          try {
+            options.on_error(plan.runs[run_index], std::current_exception());
+            continue;
+          } catch (...) {
+            // The callback itself failed: that stops the pool like any other error.
+          }
+        }
         if (!error) error = std::current_exception();
         return;
       }

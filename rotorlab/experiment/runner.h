@@ -6,7 +6,9 @@
 
 #include <atomic>
 #include <cstddef>
+#include <exception>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,12 +35,27 @@ struct RunRecord {
   bool diverged() const { return exit == SimExit::kDiverged; }
 };
 
-// One run: simulate into `log` and score it (experiment/run_scoring.h).
-RunRecord ExecuteRun(const RunSpec& run, SimLog& log);
+// Builds a run's controller on the thread that flies it (and destroys it there once the run is
+// scored). The default is MakeScenarioController(run.params); the Python module supplies the
+// controllers of its Python labels this way.
+using ControllerFactory = std::function<std::unique_ptr<Controller>(const RunSpec& run)>;
+
+// One run: simulate into `log` and score it (experiment/run_scoring.h). `make_controller` empty:
+// the scenario's registered controller.
+RunRecord ExecuteRun(const RunSpec& run, SimLog& log,
+                     const ControllerFactory& make_controller = {});
+
+// A run that threw instead of finishing (RunnerOptions::on_error).
+using RunErrorCallback = std::function<void(const RunSpec& run, const std::exception_ptr& error)>;
 
 struct RunnerOptions {
   int jobs = 0;  // worker threads; 0 = std::thread::hardware_concurrency()
   const std::atomic<bool>* stop = nullptr;  // when set, no new run starts; running runs finish
+  ControllerFactory make_controller;        // empty: MakeScenarioController
+  // Empty: the first run that throws stops the pool and RunPlan rethrows its exception. Set: a
+  // run that throws is reported here (serialised with the done callback; it has no record) and
+  // every other run still runs, so which runs finish does not depend on the thread count.
+  RunErrorCallback on_error;
 };
 
 // Called once per finished run, never concurrently (the runner serialises the calls); `log` is

@@ -62,13 +62,13 @@ std::size_t LogCapacity(const ScenarioParams& scenario) {
 }
 
 Simulation::Simulation(const ScenarioParams& scenario, Controller& controller)
-    : Simulation(scenario, nullptr, &controller) {}
+    : Simulation(scenario, nullptr, &controller, StepApiOptions{}) {}
 
-Simulation::Simulation(const ScenarioParams& scenario)
-    : Simulation(scenario, MakeScenarioController(scenario), nullptr) {}
+Simulation::Simulation(const ScenarioParams& scenario, StepApiOptions options)
+    : Simulation(scenario, MakeScenarioController(scenario), nullptr, options) {}
 
 Simulation::Simulation(const ScenarioParams& scenario, std::unique_ptr<Controller> owned,
-                       Controller* external)
+                       Controller* external, StepApiOptions options)
     : scenario_(scenario),
       owned_controller_(std::move(owned)),
       controller_(external != nullptr ? external : owned_controller_.get()),
@@ -95,14 +95,21 @@ Simulation::Simulation(const ScenarioParams& scenario, std::unique_ptr<Controlle
     auto d = MakeDisturbance(scenario.disturbances[i], scenario.airframe, static_cast<int>(i));
     if (d) disturbances_.push_back(std::move(d));
   }
-  controller_ns_.resize(static_cast<std::size_t>(total_steps_ / inner_every_ + 2));
+  AttachController();
+  if (options.keep_log) {
+    controller_ns_.resize(static_cast<std::size_t>(total_steps_ / inner_every_ + 2));
+  }
   ResetState();
   if (external == nullptr) {
     owning_ = true;
     owned_log_ = std::make_unique<SimLog>();
-    owned_log_->Reserve(LogCapacity(scenario));
+    if (options.keep_log) owned_log_->Reserve(LogCapacity(scenario));
     AdvanceToControlTick();
   }
+}
+
+void Simulation::AttachController() {
+  if (auto* aware = dynamic_cast<SimulationAware*>(controller_)) aware->AttachSimulation(*this);
 }
 
 void Simulation::Reset() {
@@ -493,6 +500,7 @@ const Observation& Simulation::Reset(std::optional<std::uint64_t> seed) {
     mixer_ = Mixer(controller_model_);
     owned_controller_ = MakeController(scenario_.controller, context);
     controller_ = owned_controller_.get();
+    AttachController();
   }
   ResetState();
   owned_log_->Clear();

@@ -112,6 +112,29 @@ struct Observation {
   TruthState truth;
 };
 
+class Simulation;
+
+// A controller that also reads the simulation flying it: the Python module's controllers, whose
+// observation carries the true state beside what the controller sees. A Simulation whose
+// controller implements this calls AttachSimulation(*this) when it is built (and when Reset(seed)
+// rebuilds its controller); the controller may then read state() and time() inside Compute().
+class SimulationAware {
+ public:
+  virtual void AttachSimulation(const Simulation& simulation) = 0;
+
+ protected:
+  ~SimulationAware() = default;
+};
+
+// How the step API's Simulation keeps its run.
+struct StepApiOptions {
+  // Log every sample (log(), and Result() plus ScoreRun for the metrics). Without it nothing is
+  // logged and no horizon-sized buffer is allocated, neither the log nor the controller's
+  // per-call times (the Python environments hold hundreds of simulations at once); log() is then
+  // empty and Result() has no controller timing.
+  bool keep_log = true;
+};
+
 class Simulation {
  public:
   // Validates nothing: call scenario.Validate() first (the config layer does). Builds the plant,
@@ -120,7 +143,7 @@ class Simulation {
   Simulation(const ScenarioParams& scenario, Controller& controller);
   // The step API: builds the scenario's registered controller (scenario.controller) and a log for
   // the whole horizon, and stops at the first control tick (t = 0).
-  explicit Simulation(const ScenarioParams& scenario);
+  explicit Simulation(const ScenarioParams& scenario, StepApiOptions options = {});
 
   // Back to t = 0: initial condition, disturbances reseeded, controller reset (with the step API,
   // Reset(std::nullopt)).
@@ -175,8 +198,9 @@ class Simulation {
 
  private:
   Simulation(const ScenarioParams& scenario, std::unique_ptr<Controller> owned,
-             Controller* external);
+             Controller* external, StepApiOptions options);
   void ResetState();
+  void AttachController();  // SimulationAware
   enum class TickPhase { kEnded, kControl, kNoControl };
   // The physics tick up to the controller's input on an inner tick (kControl: the command is due),
   // the command's mixing, and the rest of the tick. Tick() is the three in a row.
