@@ -13,6 +13,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(ROTORLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ROTORLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The Python package (python/, docs/python.md); never under the sanitizers (an instrumented
+# extension cannot be loaded into an uninstrumented interpreter).
+option(ROTORLAB_BUILD_PYTHON "Build the rotorlab Python module (pybind11, NumPy)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -49,6 +52,9 @@ add_subdirectory(rotorlab/config)
 add_subdirectory(rotorlab/plugin)
 include(cmake/RotorlabLibrary.cmake)
 add_subdirectory(apps/rotorlab)
+if(ROTORLAB_BUILD_PYTHON AND NOT ROTORLAB_SANITIZE)
+  add_subdirectory(python)
+endif()
 add_subdirectory(bench EXCLUDE_FROM_ALL)
 if(ROTORLAB_BUILD_TESTS)
   add_subdirectory(tests)
