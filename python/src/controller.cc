@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -117,10 +118,6 @@ void SetItem(PyObject* dict, const py::str& key, PyObject* value) {
   if (rc != 0) throw py::error_already_set();
 }
 
-void SetVector(PyObject* dict, const py::str& key, const Vec3& v) {
-  SetItem(dict, key, NewVector(v.data(), 3));
-}
-
 // GIL for the calling thread, keeping its Python thread state alive between calls (constructed
 // on the thread that flies the run; see PythonController).
 class ThreadStateKeeper {
@@ -167,6 +164,7 @@ class PythonController final : public Controller, public SimulationAware {
     reset_ = py::object();
     scenario_ = py::object();
     error_ = py::object();
+    obs_cache_ = ObsCache{};
   }
 
   void AttachSimulation(const Simulation& simulation) override { simulation_ = &simulation; }
@@ -189,39 +187,77 @@ class PythonController final : public Controller, public SimulationAware {
     Fail(text);
   }
 
+  // The observation of this call, in the dicts and arrays of the last one wherever the controller
+  // kept no reference to them (so nothing it holds ever changes under it), fresh otherwise.
+  PyObject* FillObservation(const ControlInput& in) {
+    const ObsKeys& k = Keys();
+    ObsCache& c = obs_cache_;
+    // Ours alone: the obs dict (one reference, ours), the truth dict (ours and obs's), each array
+    // (ours and its dict's), with the keys and buffers we made. Anything else: the controller
+    // kept or changed it, and it gets new objects.
+    bool reuse = c.obs && Py_REFCNT(c.obs.ptr()) == 1 && PyDict_GET_SIZE(c.obs.ptr()) == 12 &&
+                 Py_REFCNT(c.truth.ptr()) == 2 && PyDict_GET_SIZE(c.truth.ptr()) == 4;
+    if (!reuse) {
+      c.obs = py::reinterpret_steal<py::object>(PyDict_New());
+      c.truth = py::reinterpret_steal<py::object>(PyDict_New());
+      if (!c.obs || !c.truth) throw py::error_already_set();
+      for (auto& a : c.arrays) a = py::object();
+      SetItem(c.obs.ptr(), k.truth, (Py_INCREF(c.truth.ptr()), c.truth.ptr()));
+    }
+    const Vec3 euler_true = simulation_ != nullptr
+                                ? Vec3(simulation_->state()[state_index::kEuler],
+                                       simulation_->state()[state_index::kEuler + 1],
+                                       WrapAngle(simulation_->state()[state_index::kEuler + 2]))
+                                : Vec3::Zero();
+    const StateVector x = simulation_ != nullptr ? simulation_->state() : StateVector::Zero();
+    const double dhat[6] = {in.dhat.translational.x(), in.dhat.translational.y(),
+                            in.dhat.translational.z(), in.dhat.rotational.x(),
+                            in.dhat.rotational.y(),    in.dhat.rotational.z()};
+    const Vec3 p_true = Position(x), v_true = Velocity(x), w_true = BodyRate(x);
+    const struct {
+      const py::str& key;
+      bool in_truth;
+      const double* values;
+      Py_intptr_t n;
+    } fields[ObsCache::kArrays] = {
+        {k.position, false, in.state.p_W.data(), 3},
+        {k.velocity, false, in.state.v_W.data(), 3},
+        {k.euler, false, in.state.euler.data(), 3},
+        {k.body_rates, false, in.state.w_B.data(), 3},
+        {k.position_ref, false, in.ref.p_W.data(), 3},
+        {k.velocity_ref, false, in.ref.v_W.data(), 3},
+        {k.acceleration_ref, false, in.ref.a_W.data(), 3},
+        {k.disturbance_estimate, false, dhat, 6},
+        {k.position, true, p_true.data(), 3},
+        {k.velocity, true, v_true.data(), 3},
+        {k.euler, true, euler_true.data(), 3},
+        {k.body_rates, true, w_true.data(), 3},
+    };
+    for (std::size_t i = 0; i < ObsCache::kArrays; ++i) {
+      py::object& a = c.arrays[i];
+      const auto bytes = static_cast<std::size_t>(fields[i].n) * sizeof(double);
+      if (a && Py_REFCNT(a.ptr()) == 2 && py::detail::array_proxy(a.ptr())->data == c.data[i]) {
+        std::memcpy(c.data[i], fields[i].values, bytes);
+        continue;
+      }
+      a = py::reinterpret_steal<py::object>(NewVector(fields[i].values, fields[i].n));
+      c.data[i] = py::detail::array_proxy(a.ptr())->data;
+      SetItem(fields[i].in_truth ? c.truth.ptr() : c.obs.ptr(), fields[i].key,
+              (Py_INCREF(a.ptr()), a.ptr()));
+    }
+    SetItem(c.obs.ptr(), k.t, PyFloat_FromDouble(in.t));
+    SetItem(c.obs.ptr(), k.outer_tick, PyBool_FromLong(in.outer_tick ? 1 : 0));
+    SetItem(c.obs.ptr(), k.yaw_ref, PyFloat_FromDouble(in.ref.yaw));
+    return c.obs.ptr();
+  }
+
   Command DoCompute(const ControlInput& in) override {
     py::gil_scoped_acquire gil;
     try {
-      const ObsKeys& k = Keys();
-      py::object obs = py::reinterpret_steal<py::object>(PyDict_New());
-      PyObject* d = obs.ptr();
-      SetItem(d, k.t, PyFloat_FromDouble(in.t));
-      SetItem(d, k.outer_tick, PyBool_FromLong(in.outer_tick ? 1 : 0));
-      SetVector(d, k.position, in.state.p_W);
-      SetVector(d, k.velocity, in.state.v_W);
-      SetVector(d, k.euler, in.state.euler);
-      SetVector(d, k.body_rates, in.state.w_B);
-      SetVector(d, k.position_ref, in.ref.p_W);
-      SetVector(d, k.velocity_ref, in.ref.v_W);
-      SetVector(d, k.acceleration_ref, in.ref.a_W);
-      SetItem(d, k.yaw_ref, PyFloat_FromDouble(in.ref.yaw));
-      const double dhat[6] = {in.dhat.translational.x(), in.dhat.translational.y(),
-                              in.dhat.translational.z(), in.dhat.rotational.x(),
-                              in.dhat.rotational.y(),    in.dhat.rotational.z()};
-      SetItem(d, k.disturbance_estimate, NewVector(dhat, 6));
-      const py::object truth_dict = py::reinterpret_steal<py::object>(PyDict_New());
-      PyObject* truth = truth_dict.ptr();
-      SetItem(d, k.truth, (Py_XINCREF(truth), truth));
-      if (simulation_ != nullptr) {
-        const StateVector& x = simulation_->state();
-        SetVector(truth, k.position, Position(x));
-        SetVector(truth, k.velocity, Velocity(x));
-        SetVector(truth, k.euler,
-                  Vec3(x[state_index::kEuler], x[state_index::kEuler + 1],
-                       WrapAngle(x[state_index::kEuler + 2])));
-        SetVector(truth, k.body_rates, BodyRate(x));
-      }
-      const py::object out = compute_(obs);
+      PyObject* obs = FillObservation(in);
+      const py::object out =
+          py::reinterpret_steal<py::object>(PyObject_CallOneArg(compute_.ptr(), obs));
+      if (!out) throw py::error_already_set();
       return ReadCommand(out);
     } catch (py::error_already_set& e) {
       FailPython(e);
@@ -297,10 +333,19 @@ class PythonController final : public Controller, public SimulationAware {
 
   std::string_view DoName() const override { return label_; }
 
+  // The last observation's objects (FillObservation).
+  struct ObsCache {
+    static constexpr std::size_t kArrays = 12;
+    py::object obs, truth;
+    std::array<py::object, kArrays> arrays;
+    std::array<char*, kArrays> data{};
+  };
+
   ThreadStateKeeper thread_state_;  // first: alive before and after every Python object below
   std::string label_;
   ScenarioParams scenario_params_;
   py::object object_, compute_, reset_, scenario_, error_;
+  ObsCache obs_cache_;
   const Simulation* simulation_ = nullptr;
 };
 

@@ -151,3 +151,53 @@ def test_numpy_and_list_outputs_are_the_same(short_s0):
     b = rotorlab.simulate(short_s0, controller=AsArray())
     for k in a.log:
         assert same_bits(a.log[k], b.log[k]), k
+
+
+def test_what_a_controller_keeps_never_changes(short_s0):
+    """The module reuses only the dicts and arrays a controller kept no reference to."""
+
+    class Keeper:
+        def __init__(self):
+            self.kept, self.copies, self.views, self.truths = [], [], [], []
+
+        def compute(self, obs):
+            n = len(self.copies)
+            if n % 7 == 0:
+                self.kept.append(obs["position"])        # an array
+                self.copies.append(obs["position"].copy())
+            else:
+                self.copies.append(None)
+            if n % 11 == 0:
+                self.views.append((obs["velocity"][1:], obs["velocity"][1:].copy()))  # a view
+            if n % 13 == 0:
+                self.truths.append((obs["truth"], {k: v.copy() for k, v in obs["truth"].items()}))
+            if n % 17 == 0 and n % 13 != 0:
+                obs["position"] = None                    # its own dict: changed at will
+                del obs["truth"]["euler"]
+            return (14.0, 0.0, 0.0, 0.0)
+
+    k = Keeper()
+    rotorlab.simulate(short_s0, controller=k)
+    assert [same_bits(a, c) for a, c in zip(k.kept, [c for c in k.copies if c is not None])] == \
+        [True] * len(k.kept)
+    assert all(same_bits(v, c) for v, c in k.views)
+    for truth, copy in k.truths:
+        assert set(truth) == set(copy) and all(same_bits(truth[x], copy[x]) for x in copy)
+    assert not same_bits(k.kept[1], k.kept[-1])
+
+
+def test_every_call_sees_a_whole_observation(short_s0):
+    class Vandal:
+        def __init__(self):
+            self.ok = 0
+
+        def compute(self, obs):
+            assert len(obs) == 12 and len(obs["truth"]) == 4
+            assert all(isinstance(obs[k], np.ndarray) for k in ("position", "euler"))
+            obs.clear()
+            self.ok += 1
+            return (14.0, 0.0, 0.0, 0.0)
+
+    v = Vandal()
+    rotorlab.simulate(short_s0, controller=v)
+    assert v.ok == 5000
