@@ -140,6 +140,67 @@ TEST(ExperimentReader, SeedRangeAndSeedCount) {
   EXPECT_EQ(plan.runs[3].params.seed, 4u);
 }
 
+TEST(ExperimentReader, ExplicitSeedsFromTheCaller) {
+  const std::string base = "name: r\nscenarios: [s7-step]\ncontrollers: [smc]\nseeds: [9]\n";
+  ExperimentLoadOptions options;
+  options.seeds = std::vector<std::uint64_t>{4, 2};
+  const ExperimentPlan plan = Parse(base, options);
+  EXPECT_EQ(plan.seeds, (std::vector<std::uint64_t>{4, 2}));
+  EXPECT_EQ(plan.runs[1].params.seed, 2u);
+  options.seeds = std::vector<std::uint64_t>{3, 3};
+  EXPECT_EQ(ParseError(base, options), "seeds: seeds[1]: seed 3 is listed twice");
+  options.seeds = std::vector<std::uint64_t>{0};
+  EXPECT_EQ(ParseError(base, options), "seeds: seeds[0]: 0 must be at least 1");
+  options.seeds = std::vector<std::uint64_t>{};
+  EXPECT_EQ(ParseError(base, options), "seeds: the list of seeds is empty");
+  options.seeds = std::vector<std::uint64_t>{1};
+  options.seed_count = 2;
+  EXPECT_EQ(ParseError(base, options),
+            "seeds: give either a seed count or a list of seeds, not both");
+}
+
+TEST(ExperimentReader, ExtraControllersJoinEveryStudy) {
+  const std::string text =
+      "name: r\nseeds: [1, 2]\nstudies:\n"
+      "  - {name: a, scenarios: [s7-step], controllers: [smc]}\n"
+      "  - {name: b, scenarios: [s1-paper, s7-step], controllers: [dlsdf]}\n";
+  ExperimentLoadOptions options;
+  options.extra_controllers = {{"pd-stiff", "pd", {"controller.position_kp=[4, 4, 4]"}},
+                               {"fsmc", "fsmc", {}}};
+  const ExperimentPlan plan = Parse(text, options);
+  EXPECT_EQ(plan.studies[0].controllers, (std::vector<std::string>{"smc", "pd-stiff", "fsmc"}));
+  EXPECT_EQ(plan.studies[1].controllers, (std::vector<std::string>{"dlsdf", "pd-stiff", "fsmc"}));
+  // s7-step x pd-stiff is one group that both studies share.
+  EXPECT_EQ(plan.groups.size(), 7u);
+  const auto run = std::find_if(plan.runs.begin(), plan.runs.end(), [](const RunSpec& r) {
+    return r.controller == "pd-stiff" && r.scenario == "s1-paper";
+  });
+  ASSERT_NE(run, plan.runs.end());
+  EXPECT_EQ(DumpScenarioYaml(run->params),
+            ResolvedText("s1-paper", {"controller={name: pd}", "controller.position_kp=[4, 4, 4]",
+                                      fmt::format("seed={}", run->seed)}));
+  // The same as naming them in the file: same runs, same hash.
+  const std::string listed =
+      "name: r\nseeds: [1, 2]\nstudies:\n"
+      "  - {name: a, scenarios: [s7-step], controllers: [smc, {label: pd-stiff, controller: pd, "
+      "set: ['controller.position_kp=[4, 4, 4]']}, fsmc]}\n"
+      "  - {name: b, scenarios: [s1-paper, s7-step], controllers: [dlsdf, pd-stiff, fsmc]}\n";
+  EXPECT_EQ(Parse(listed).config_hash, plan.config_hash);
+
+  options.extra_controllers = {{"smc", "pd", {}}};
+  EXPECT_EQ(ParseError(text, options),
+            "controllers: controllers.smc: 'smc' is already a controller label of this "
+            "experiment; choose another label");
+  options.extra_controllers = {{"x", "nope", {}}};
+  EXPECT_EQ(ParseError(text, options)
+                .rfind("controllers: controllers.x: unknown controller "
+                       "'nope'; valid names: smc, ",
+                       0),
+            0u);
+  options.extra_controllers = {{"a b", "pd", {}}};
+  EXPECT_NE(ParseError(text, options).find("label 'a b' must be letters"), std::string::npos);
+}
+
 TEST(ExperimentReader, StudiesShareGroupsAndKeepTheirOwnOrder) {
   const ExperimentPlan plan = Parse(
       "name: shared\n"

@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
+#include <stdexcept>
+#include <vector>
+
 #include "rotorlab/control/sliding_mode_params.h"
 #include "rotorlab/experiment/runner.h"
 #include "rotorlab/sim/simulator.h"
@@ -180,6 +185,83 @@ TEST(PairedSeeding, SameSeedSameDisturbanceAndNoiseWhateverTheController) {
     diff = std::max(diff, std::abs(log_c.at(i, LogColumn::kDx) - log_b.at(i, LogColumn::kDx)));
   }
   EXPECT_GT(diff, 0.1);
+}
+
+// ---- the runner's hooks (RunnerOptions::make_controller, on_error; the Python module's) ----
+
+// A controller that throws on its 50th call: a failing run.
+class ThrowingController : public Controller {
+  Command DoCompute(const ControlInput&) override {
+    if (++calls_ == 50) throw std::runtime_error("controller gave up");
+    Command c;
+    c.thrust_N = 27.0;
+    return c;
+  }
+  void DoReset() override { calls_ = 0; }
+  std::unique_ptr<Controller> DoClone() const override {
+    return std::make_unique<ThrowingController>(*this);
+  }
+  std::string_view DoName() const override { return "throwing"; }
+  int calls_ = 0;
+};
+
+ExperimentPlan HookPlan() {
+  ExperimentPlan plan;
+  plan.name = "hooks";
+  plan.seeds = {1, 2, 3};
+  ScenarioParams base;
+  base.horizon_s = 1.0;
+  base.controller = ControllerConfig("pd");
+  for (const char* label : {"pd", "throwing"}) {
+    plan.groups.push_back({"s", label});
+    for (std::uint64_t seed : plan.seeds) {
+      RunSpec run{plan.runs.size(), "s", label, seed, base};
+      run.params.seed = seed;
+      plan.runs.push_back(run);
+    }
+  }
+  return plan;
+}
+
+TEST(Runner, ControllerFactoryAndErrorsKeepTheOtherRuns) {
+  const ExperimentPlan plan = HookPlan();
+  for (int jobs : {1, 2, 3}) {
+    SCOPED_TRACE(jobs);
+    RunnerOptions options;
+    options.jobs = jobs;
+    std::atomic<int> made{0};
+    options.make_controller = [&](const RunSpec& run) -> std::unique_ptr<Controller> {
+      ++made;
+      if (run.controller == "throwing") return std::make_unique<ThrowingController>();
+      return MakeScenarioController(run.params);
+    };
+    std::vector<std::size_t> failed;
+    options.on_error = [&](const RunSpec& run, const std::exception_ptr& error) {
+      try {
+        std::rethrow_exception(error);
+      } catch (const std::runtime_error& e) {
+        EXPECT_STREQ(e.what(), "controller gave up");
+      }
+      failed.push_back(run.index);
+    };
+    std::size_t done = 0;
+    const auto records =
+        RunPlan(plan, options, {}, [&](const RunRecord&, const SimLog&) { ++done; });
+    EXPECT_EQ(made.load(), 6);
+    std::sort(failed.begin(), failed.end());
+    EXPECT_EQ(failed, (std::vector<std::size_t>{3, 4, 5}));
+    ASSERT_EQ(records.size(), 3u);
+    EXPECT_EQ(done, 3u);
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(records[i].index, i);
+  }
+  // Without on_error the first failure stops the pool and is rethrown.
+  RunnerOptions stop;
+  stop.jobs = 1;
+  stop.make_controller = [](const RunSpec& run) -> std::unique_ptr<Controller> {
+    if (run.controller == "throwing") return std::make_unique<ThrowingController>();
+    return MakeScenarioController(run.params);
+  };
+  EXPECT_THROW(RunPlan(plan, stop, {}, {}), std::runtime_error);
 }
 
 }  // namespace

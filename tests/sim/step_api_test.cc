@@ -9,6 +9,8 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/control/sliding_mode_params.h"
@@ -171,6 +173,70 @@ TEST(StepApi, IsOnlyForTheOwningConstructor) {
   Simulation sim(s, *controller);
   EXPECT_THROW(sim.Step(), std::logic_error);
   EXPECT_THROW(sim.Reset(std::optional<std::uint64_t>(3)), std::logic_error);
+}
+
+TEST(StepApi, WithoutALogTheRunIsTheSameAndHoldsNoHorizonBuffers) {
+  const ScenarioParams s = Helix("dlsdf", 3.0);
+  Simulation logged(s);
+  Simulation bare(s, StepApiOptions{.keep_log = false});
+  Command c;
+  c.thrust_N = 27.0;
+  c.tau_B = Vec3(1e-4, -2e-4, 0.0);
+  while (!logged.done()) {
+    const Observation& a = logged.Step(c, 5);
+    const Observation& b = bare.Step(c, 5);
+    ASSERT_EQ(std::memcmp(a.truth.p_W.data(), b.truth.p_W.data(), 3 * sizeof(double)), 0);
+    ASSERT_EQ(std::memcmp(a.control.state.p_W.data(), b.control.state.p_W.data(), 24), 0);
+    ASSERT_EQ(std::memcmp(a.control.dhat.rotational.data(), b.control.dhat.rotational.data(), 24),
+              0);
+  }
+  EXPECT_TRUE(bare.done());
+  EXPECT_EQ(logged.status().steps, bare.status().steps);
+  EXPECT_GT(logged.log().rows(), 0u);
+  EXPECT_EQ(bare.log().rows(), 0u);
+  EXPECT_EQ(bare.log().capacity(), 0u);
+  EXPECT_TRUE(bare.controller_times_ns().empty());
+  bare.Reset(std::nullopt);
+  EXPECT_FALSE(bare.done());
+}
+
+// A controller that reads the simulation flying it (SimulationAware): the true state at each call.
+class TruthReader : public Controller, public SimulationAware {
+ public:
+  void AttachSimulation(const Simulation& simulation) override { sim_ = &simulation; }
+  const Simulation* sim_ = nullptr;
+  std::vector<std::pair<double, double>> seen;  // (t, true x) at each call
+  int calls = 0;
+
+ private:
+  Command DoCompute(const ControlInput& in) override {
+    seen.emplace_back(in.t, Position(sim_->state()).x());
+    ++calls;
+    Command c;
+    c.thrust_N = 27.0;
+    return c;
+  }
+  void DoReset() override {}
+  std::unique_ptr<Controller> DoClone() const override {
+    return std::make_unique<TruthReader>(*this);
+  }
+  std::string_view DoName() const override { return "truth_reader"; }
+};
+
+TEST(StepApi, SimulationAwareControllersAreAttached) {
+  const ScenarioParams s = Helix("pd", 1.0);
+  TruthReader reader;
+  Simulation sim(s, reader);
+  EXPECT_EQ(reader.sim_, &sim);
+  SimLog log;
+  log.Reserve(LogCapacity(s));
+  while (sim.Tick(log)) {
+  }
+  ASSERT_EQ(reader.calls, 500);
+  // The state it read is the logged true state of the same instant (log at 1 kHz).
+  for (const auto& [t, x] : reader.seen) {
+    ASSERT_EQ(x, log.at(static_cast<std::size_t>(std::llround(t * 1000.0)), LogColumn::kX)) << t;
+  }
 }
 
 }  // namespace
