@@ -26,12 +26,15 @@ test: build
 	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
 # The benchmark suite (bench/README.md; never part of build or test): the release build, the
-# median of 5 repetitions into bench/results.json, then the table against issue 8's targets.
+# median of 5 repetitions into bench/results.json, then the table against issue 8's targets; then
+# the Python package's benchmarks (issue 15) into bench/python_results.json, with their table.
+PYTHON ?= /usr/bin/python3
 bench: configure
-	@cmake --build $(BUILD_DIR) -j $(JOBS) --target rotorlab_bench rotorlab_bench_table rotorlab
+	@cmake --build $(BUILD_DIR) -j $(JOBS) --target rotorlab_bench rotorlab_bench_table rotorlab rotorlab_python
 	$(BUILD_DIR)/bin/rotorlab_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
 	  --benchmark_out=bench/results.json --benchmark_out_format=json
 	@$(BUILD_DIR)/bin/rotorlab_bench_table bench/results.json
+	PYTHONPATH=$(BUILD_DIR)/python $(PYTHON) bench/bench_python.py --out bench/python_results.json
 
 test-asan: setup
 	@cmake --preset asan-ubsan >/dev/null
