@@ -33,11 +33,15 @@ def bench_env_step(reps, steps):
     hover = np.array([s.get("airframe.mass_kg") * s.get("airframe.gravity_mps2"), 0, 0, 0])
 
     def once():
+        # The usual loop: unpack, and start again when an episode ends (the held hover command
+        # tumbles once S1's disturbance starts at 25 s, so episodes end inside the loop).
         env.reset(seed=1)
-        step = env.step
+        step, reset = env.step, env.reset
         t0 = time.perf_counter()
         for _ in range(steps):
-            step(hover)
+            obs, reward, terminated, truncated, info = step(hover)
+            if terminated or truncated:
+                reset()
         return steps / (time.perf_counter() - t0)
 
     return median_of(reps, once), env.periods * 2  # physics steps per control step
