@@ -12,7 +12,6 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstring>
-#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -299,7 +298,7 @@ class EnvCore {
 };
 
 // A fixed pool: Run(work) calls work(w) for w = 0..threads-1, w = 0 on the calling thread, and
-// returns when every call has returned. Nothing is allocated per Run.
+// returns when every call has returned. Nothing is allocated per Run (no std::function).
 class WorkerPool {
  public:
   explicit WorkerPool(int threads) : threads_(std::max(1, threads)) {
@@ -316,14 +315,17 @@ class WorkerPool {
   }
   int threads() const { return threads_; }
 
-  void Run(const std::function<void(int)>& work) {
+  template <class F>
+  void Run(F& work) {
     if (threads_ == 1) {
       work(0);
       return;
     }
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      work_ = &work;
+      // Type-erased by hand: a std::function could allocate.
+      work_ = [](void* context, int w) { (*static_cast<F*>(context))(w); };
+      context_ = &work;
       pending_ = threads_ - 1;
       ++generation_;
     }
@@ -338,15 +340,17 @@ class WorkerPool {
   void Loop(int w) {
     std::uint64_t seen = 0;
     for (;;) {
-      const std::function<void(int)>* work;
+      void (*work)(void*, int);
+      void* context;
       {
         std::unique_lock<std::mutex> lock(mutex_);
         start_.wait(lock, [&] { return generation_ != seen; });
         seen = generation_;
         if (stop_) return;
         work = work_;
+        context = context_;
       }
-      (*work)(w);
+      work(context, w);
       {
         std::lock_guard<std::mutex> lock(mutex_);
         if (--pending_ == 0) done_.notify_one();
@@ -358,7 +362,8 @@ class WorkerPool {
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable start_, done_;
-  const std::function<void(int)>* work_ = nullptr;
+  void (*work_)(void*, int) = nullptr;
+  void* context_ = nullptr;
   std::uint64_t generation_ = 0;
   int pending_ = 0;
   bool stop_ = false;
@@ -415,7 +420,7 @@ class VecEnvCore {
     base_seed_ = seed;
     {
       py::gil_scoped_release release;
-      pool_->Run([&](int w) {
+      auto work = [&](int w) {
         const auto [lo, hi] = Slice(w);
         for (int i = lo; i < hi; ++i) {
           const auto k = static_cast<std::size_t>(i);
@@ -427,7 +432,8 @@ class VecEnvCore {
           Flag(final_mask_, i) = false;
           Flag(clipped_, i) = false;
         }
-      });
+      };
+      pool_->Run(work);
     }
     started_ = true;
     return py::make_tuple(obs_, info_);
@@ -469,13 +475,14 @@ class VecEnvCore {
     }
     {
       py::gil_scoped_release release;
-      pool_->Run([&](int w) {
+      auto work = [&](int w) {
         const auto [lo, hi] = Slice(w);
         for (int i = lo; i < hi; ++i) {
           const double a[4] = {at(i, 0), at(i, 1), at(i, 2), at(i, 3)};
           StepOne(i, a);
         }
-      });
+      };
+      pool_->Run(work);
     }
     return step_result_;
   }
