@@ -56,16 +56,23 @@ def bench_vecenv(reps, num_envs, threads, seconds):
     physics_per_step = 10  # 1 kHz physics, 100 Hz control
     steps = max(5, int(seconds * 3e6 / (num_envs * physics_per_step)))
 
+    cores = []
+
     def once():
         vec.reset(seed=1)
         a = vec.actions
         step = vec.step
+        c0 = time.process_time()
         t0 = time.perf_counter()
         for _ in range(steps):
             step(a)
-        return steps * num_envs * physics_per_step / (time.perf_counter() - t0)
+        wall = time.perf_counter() - t0
+        cores.append((time.process_time() - c0) / wall)
+        return steps * num_envs * physics_per_step / wall
 
-    return median_of(reps, once)
+    rate = median_of(reps, once)
+    # CPU seconds of the process per wall second: how many cores the pool actually got.
+    return rate, statistics.median(cores)
 
 
 class Constant:
@@ -127,18 +134,20 @@ def main():
                  f"{10 * env_rate:,.0f} physics/s", ">= 50,000 steps/s", env_rate >= 50000))
 
     vec = {}
+    busy = False
     for n in (1, 64, 256, 1024):
-        rate = bench_vecenv(reps, n, 2, 0.6 if not args.quick else 0.2)
-        vec[n] = rate
+        rate, cores = bench_vecenv(reps, n, 2, 0.6 if not args.quick else 0.2)
+        vec[n] = {"physics_per_s": rate, "cores_used": cores}
+        busy |= n > 1 and cores < 1.8
         rows.append((f"VecEnv.step, {n} envs, 2 threads", f"{rate:,.0f} physics/s",
-                     f"{rate / 10 / n:,.0f} steps/s/env",
+                     f"{rate / 10 / n:,.0f} steps/s/env, {cores:.2f} cores used",
                      ">= 3,000,000 physics/s" if n == 256 else "-",
                      rate >= 3e6 if n == 256 else None))
-    results["vecenv_physics_per_s_threads2"] = {str(k): v for k, v in vec.items()}
-    rate1 = bench_vecenv(reps, 256, 1, 0.6 if not args.quick else 0.2)
-    results["vecenv_physics_per_s_256_threads1"] = rate1
+    results["vecenv_threads2"] = {str(k): v for k, v in vec.items()}
+    rate1, cores1 = bench_vecenv(reps, 256, 1, 0.6 if not args.quick else 0.2)
+    results["vecenv_256_threads1"] = {"physics_per_s": rate1, "cores_used": cores1}
     rows.append(("VecEnv.step, 256 envs, 1 thread", f"{rate1:,.0f} physics/s",
-                 f"x{vec[256] / rate1:.2f} with 2 threads", "-", None))
+                 f"x{vec[256]['physics_per_s'] / rate1:.2f} with 2 threads", "-", None))
 
     in_loop, own_us, overhead = bench_controller_overhead(reps)
     results["python_controller_us"] = {"measured_in_loop": in_loop, "own_work": own_us,
@@ -158,6 +167,9 @@ def main():
         print(f"{what:<{w[0]}}  {value:>{w[1]}}  {also:<{w[2]}}  {target:<{w[3]}}  {verdict}")
     if load[0] > (os.cpu_count() or 1):
         print("(load above the core count: the figures are lower bounds of the speed)")
+    if busy:
+        print("(busy machine: the 2-thread pool got less than 1.8 cores, so its rows measure the "
+              "scheduler's share, not the pool's scaling)")
     if args.out:
         with open(args.out, "w") as f:
             json.dump(results, f, indent=2)

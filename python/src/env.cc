@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <cstring>
@@ -18,6 +20,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "module.h"
@@ -298,7 +301,10 @@ class EnvCore {
 };
 
 // A fixed pool: Run(work) calls work(w) for w = 0..threads-1, w = 0 on the calling thread, and
-// returns when every call has returned. Nothing is allocated per Run (no std::function).
+// returns when every call has returned. Nothing is allocated per Run (no std::function). Waiting
+// spins for up to kSpin before it sleeps on a condition variable: a step of a few hundred
+// microseconds should not pay a sleeping thread's wake-up, and a pool left alone between steps
+// (the caller's Python running) should not burn a core for long.
 class WorkerPool {
  public:
   explicit WorkerPool(int threads) : threads_(std::max(1, threads)) {
@@ -307,8 +313,8 @@ class WorkerPool {
   ~WorkerPool() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
-      ++generation_;
+      stop_.store(true, std::memory_order_relaxed);
+      generation_.fetch_add(1, std::memory_order_release);
     }
     start_.notify_all();
     for (auto& t : workers_) t.join();
@@ -321,39 +327,55 @@ class WorkerPool {
       work(0);
       return;
     }
+    // Type-erased by hand; published to the workers by the release of generation_.
+    work_ = [](void* context, int w) { (*static_cast<F*>(context))(w); };
+    context_ = &work;
+    pending_.store(threads_ - 1, std::memory_order_relaxed);
     {
-      std::lock_guard<std::mutex> lock(mutex_);
-      // Type-erased by hand: a std::function could allocate.
-      work_ = [](void* context, int w) { (*static_cast<F*>(context))(w); };
-      context_ = &work;
-      pending_ = threads_ - 1;
-      ++generation_;
+      std::lock_guard<std::mutex> lock(mutex_);  // a worker about to sleep sees it or is woken
+      generation_.fetch_add(1, std::memory_order_release);
     }
     start_.notify_all();
     work(0);
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return pending_ == 0; });
-    work_ = nullptr;
+    if (!SpinUntil([this] { return pending_.load(std::memory_order_acquire) == 0; })) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      done_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
+    }
   }
 
  private:
+  static constexpr auto kSpin = std::chrono::microseconds(100);
+
+  template <class Done>
+  static bool SpinUntil(Done done) {
+    const auto until = std::chrono::steady_clock::now() + kSpin;
+    for (int i = 1;; ++i) {
+      if (done()) return true;
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+      if (i % 64 == 0 && std::chrono::steady_clock::now() > until) return false;
+    }
+  }
+
   void Loop(int w) {
     std::uint64_t seen = 0;
     for (;;) {
-      void (*work)(void*, int);
-      void* context;
-      {
+      std::uint64_t g = seen;
+      const auto fresh = [&] {
+        g = generation_.load(std::memory_order_acquire);
+        return g != seen;
+      };
+      if (!SpinUntil(fresh)) {
         std::unique_lock<std::mutex> lock(mutex_);
-        start_.wait(lock, [&] { return generation_ != seen; });
-        seen = generation_;
-        if (stop_) return;
-        work = work_;
-        context = context_;
+        start_.wait(lock, fresh);
       }
-      work(context, w);
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (--pending_ == 0) done_.notify_one();
+      seen = g;
+      if (stop_.load(std::memory_order_relaxed)) return;
+      work_(context_, w);
+      if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+        std::lock_guard<std::mutex> lock(mutex_);  // the caller checks under it before sleeping
+        done_.notify_one();
       }
     }
   }
@@ -364,9 +386,9 @@ class WorkerPool {
   std::condition_variable start_, done_;
   void (*work_)(void*, int) = nullptr;
   void* context_ = nullptr;
-  std::uint64_t generation_ = 0;
-  int pending_ = 0;
-  bool stop_ = false;
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<int> pending_{0};
+  std::atomic<bool> stop_{false};
 };
 
 py::array NewMatrix(py::ssize_t rows, py::ssize_t cols) {
@@ -413,6 +435,18 @@ class VecEnvCore {
     info_["truth"] = truth_;
     info_["clipped"] = clipped_;
     step_result_ = py::make_tuple(obs_, rewards_, terminated_, truncated_, info_);
+    const auto doubles = [](py::array& a) { return static_cast<double*>(a.mutable_data()); };
+    const auto flags = [](py::array& a) { return static_cast<bool*>(a.mutable_data()); };
+    obs_data_ = doubles(obs_);
+    final_obs_data_ = doubles(final_obs_);
+    truth_data_ = doubles(truth_);
+    rewards_data_ = doubles(rewards_);
+    terminated_data_ = flags(terminated_);
+    truncated_data_ = flags(truncated_);
+    final_mask_data_ = flags(final_mask_);
+    clipped_data_ = flags(clipped_);
+    // About eight chunks per thread: small enough to balance, large enough to share few lines.
+    chunk_ = std::max(1, n_ / (8 * t));
     pool_ = std::make_unique<WorkerPool>(t);
   }
 
@@ -420,17 +454,19 @@ class VecEnvCore {
     base_seed_ = seed;
     {
       py::gil_scoped_release release;
-      auto work = [&](int w) {
-        const auto [lo, hi] = Slice(w);
-        for (int i = lo; i < hi; ++i) {
-          const auto k = static_cast<std::size_t>(i);
-          episodes_[k] = 0;
-          seeds_[k] = seed + static_cast<std::uint64_t>(i);
-          const Observation& o = envs_[k]->Reset(seeds_[k]);
-          WriteObservation(o, Row(obs_, i, kObsSize));
-          WriteTruth(o, Row(truth_, i, kTruthSize));
-          Flag(final_mask_, i) = false;
-          Flag(clipped_, i) = false;
+      next_.store(0, std::memory_order_relaxed);
+      auto work = [&](int) {
+        for (auto [lo, hi] = NextChunk(); lo < hi; std::tie(lo, hi) = NextChunk()) {
+          for (int i = lo; i < hi; ++i) {
+            const auto k = static_cast<std::size_t>(i);
+            episodes_[k] = 0;
+            seeds_[k] = seed + static_cast<std::uint64_t>(i);
+            const Observation& o = envs_[k]->Reset(seeds_[k]);
+            WriteObservation(o, obs_data_ + i * kObsSize);
+            WriteTruth(o, truth_data_ + i * kTruthSize);
+            final_mask_data_[i] = false;
+            clipped_data_[i] = false;
+          }
         }
       };
       pool_->Run(work);
@@ -475,11 +511,13 @@ class VecEnvCore {
     }
     {
       py::gil_scoped_release release;
-      auto work = [&](int w) {
-        const auto [lo, hi] = Slice(w);
-        for (int i = lo; i < hi; ++i) {
-          const double a[4] = {at(i, 0), at(i, 1), at(i, 2), at(i, 3)};
-          StepOne(i, a);
+      next_.store(0, std::memory_order_relaxed);
+      auto work = [&](int) {
+        for (auto [lo, hi] = NextChunk(); lo < hi; std::tie(lo, hi) = NextChunk()) {
+          for (int i = lo; i < hi; ++i) {
+            const double a[4] = {at(i, 0), at(i, 1), at(i, 2), at(i, 3)};
+            StepOne(i, a);
+          }
         }
       };
       pool_->Run(work);
@@ -503,36 +541,33 @@ class VecEnvCore {
   }
 
  private:
-  std::pair<int, int> Slice(int w) const {
-    const int t = pool_->threads();
-    return {static_cast<int>(static_cast<long>(n_) * w / t),
-            static_cast<int>(static_cast<long>(n_) * (w + 1) / t)};
+  // The next chunk of environments for whichever thread asks: a thread the scheduler holds back
+  // does less, the others more (which environment a thread steps never changes its numbers).
+  std::pair<int, int> NextChunk() {
+    const int lo = next_.fetch_add(chunk_, std::memory_order_relaxed);
+    return {std::min(lo, n_), std::min(lo + chunk_, n_)};
   }
-  static double* Row(py::array& a, int i, int cols) {
-    return static_cast<double*>(a.mutable_data()) + static_cast<std::ptrdiff_t>(i) * cols;
-  }
-  static bool& Flag(py::array& a, int i) { return static_cast<bool*>(a.mutable_data())[i]; }
 
   void StepOne(int i, const double* a) {
     Stepper& env = *envs_[static_cast<std::size_t>(i)];
     const Observation& o = env.Step(a);
-    static_cast<double*>(rewards_.mutable_data())[i] = PositionReward(o);
+    rewards_data_[i] = PositionReward(o);
     const bool term = env.terminated(), trunc = env.truncated();
-    Flag(terminated_, i) = term;
-    Flag(truncated_, i) = trunc;
-    Flag(clipped_, i) = env.clipped();
-    WriteTruth(o, Row(truth_, i, kTruthSize));
-    Flag(final_mask_, i) = term || trunc;
+    terminated_data_[i] = term;
+    truncated_data_[i] = trunc;
+    clipped_data_[i] = env.clipped();
+    WriteTruth(o, truth_data_ + i * kTruthSize);
+    final_mask_data_[i] = term || trunc;
     if (term || trunc) {
       // Autoreset: the final observation goes to info, the next episode's first to obs.
-      WriteObservation(o, Row(final_obs_, i, kObsSize));
+      WriteObservation(o, final_obs_data_ + i * kObsSize);
       const auto k = static_cast<std::size_t>(i);
       ++episodes_[k];
       seeds_[k] = base_seed_ + static_cast<std::uint64_t>(i) +
                   episodes_[k] * static_cast<std::uint64_t>(n_);
-      WriteObservation(env.Reset(seeds_[k]), Row(obs_, i, kObsSize));
+      WriteObservation(env.Reset(seeds_[k]), obs_data_ + i * kObsSize);
     } else {
-      WriteObservation(o, Row(obs_, i, kObsSize));
+      WriteObservation(o, obs_data_ + i * kObsSize);
     }
   }
 
@@ -546,8 +581,16 @@ class VecEnvCore {
   bool started_ = false;
   py::array obs_, final_obs_, truth_, actions_, rewards_, terminated_, truncated_, final_mask_,
       clipped_;
+  // Their buffers, for the worker threads (which never touch a Python object): the arrays are
+  // ours and cannot be resized while we hold them.
+  double *obs_data_ = nullptr, *final_obs_data_ = nullptr, *truth_data_ = nullptr,
+         *rewards_data_ = nullptr;
+  bool *terminated_data_ = nullptr, *truncated_data_ = nullptr, *final_mask_data_ = nullptr,
+       *clipped_data_ = nullptr;
   py::dict info_;
   py::tuple step_result_;
+  std::atomic<int> next_{0};
+  int chunk_ = 1;
   std::unique_ptr<WorkerPool> pool_;
 };
 
