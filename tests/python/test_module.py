@@ -100,6 +100,8 @@ def test_plugins_register_into_the_same_registry():
     build = os.environ.get("ROTORLAB_BUILD_DIR", "build")
     plugin = os.path.join(build, "tests", "plugins", "librotorlab_test_plugin.so")
     if not os.path.exists(plugin):
+        # Under CTest (which sets ROTORLAB_BUILD_DIR) the plugin is part of the same build.
+        assert "ROTORLAB_BUILD_DIR" not in os.environ, f"{plugin} is missing"
         pytest.skip("the test plugin is built with the tests")
     # In a fresh interpreter: a plugin stays loaded for the life of the process.
     code = f"""
