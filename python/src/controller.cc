@@ -15,6 +15,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
@@ -645,12 +646,63 @@ py::dict RunExperiment(const std::string& experiment, std::optional<int> seed_co
     }
     // Anything else is not the controller's: it stops the experiment (RunPlan rethrows it).
   };
-  std::string io_error;
+  // The runs go on a thread of their own, so that this one can answer Ctrl-C: Python's handler
+  // only sets a flag, which PyErr_CheckSignals (GIL held) turns into KeyboardInterrupt. Then no
+  // new run starts, the ones in flight finish and are kept, and the interrupt is raised.
+  std::atomic<bool> stop{false};
+  runner.stop = &stop;
+  std::exception_ptr error;
+  PyObject *interrupt_type = nullptr, *interrupt_value = nullptr, *interrupt_trace = nullptr;
   {
+    std::mutex mutex;
+    std::condition_variable finished_cv;
+    bool finished = false;
     py::gil_scoped_release release;
-    records = RunPlan(plan, runner, {}, [&](const RunRecord& record, const SimLog& log) {
-      if (folder) folder->RunDone(record, log);  // files only: no Python, no GIL
+    std::thread runs([&] {
+      try {
+        records = RunPlan(plan, runner, {}, [&](const RunRecord& record, const SimLog& log) {
+          if (folder) folder->RunDone(record, log);  // files only: no Python, no GIL
+        });
+      } catch (...) {
+        error = std::current_exception();
+      }
+      const std::lock_guard<std::mutex> lock(mutex);
+      finished = true;
+      finished_cv.notify_one();
     });
+    for (;;) {
+      std::unique_lock<std::mutex> lock(mutex);
+      if (finished_cv.wait_for(lock, std::chrono::milliseconds(50), [&] { return finished; })) {
+        break;
+      }
+      lock.unlock();
+      if (interrupt_type == nullptr) {
+        py::gil_scoped_acquire gil;
+        if (PyErr_CheckSignals() != 0) {
+          PyErr_Fetch(&interrupt_type, &interrupt_value, &interrupt_trace);  // kept for the end
+          stop = true;
+        }
+      }
+    }
+    runs.join();
+  }
+  const bool interrupted = interrupt_type != nullptr;
+  if (error || interrupted) {
+    if (folder) {
+      try {
+        folder->Finish(records, nullptr, error ? "failed" : "interrupted");
+      } catch (const std::exception&) {
+        // The error below matters more; the finished runs are on disk either way.
+      }
+    }
+    if (error) {
+      Py_XDECREF(interrupt_type);
+      Py_XDECREF(interrupt_value);
+      Py_XDECREF(interrupt_trace);
+      std::rethrow_exception(error);
+    }
+    PyErr_Restore(interrupt_type, interrupt_value, interrupt_trace);  // KeyboardInterrupt
+    throw py::error_already_set();
   }
   py::dict result;
   result["metrics_csv"] = io::FormatMetricsCsv(records);

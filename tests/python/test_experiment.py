@@ -156,3 +156,40 @@ def test_report_of_a_python_controller(tmp_path, exp_file):
     assert "mine" in text and "dlsdf" in text
     assert any(out.glob("figures/*.png"))
     assert "does not read back" not in text
+
+
+def test_ctrl_c_stops_the_experiment_and_keeps_the_finished_runs(tmp_path, exp_file):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    script = tmp_path / "slow.py"
+    script.write_text(f"""
+import os, time, rotorlab
+class Slow:
+    def compute(self, obs):
+        if obs["t"] == 0.0:
+            open({str(tmp_path / "started")!r}, "a").close()
+        time.sleep(0.0002)
+        return (27.0, 0.0, 0.0, 0.0)
+try:
+    rotorlab.run_experiment({str(exp_file)!r}, controllers={{"slow": Slow()}}, jobs=1,
+                            out={str(tmp_path / "out")!r})
+except KeyboardInterrupt:
+    print("interrupted")
+""")
+    p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True,
+                         env=os.environ.copy())
+    deadline = time.time() + 120
+    while not (tmp_path / "started").exists() and time.time() < deadline and p.poll() is None:
+        time.sleep(0.05)
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=120)
+    assert out.strip() == "interrupted"
+    manifest = json.loads((tmp_path / "out/manifest.json").read_text())
+    assert manifest["status"] == "interrupted"
+    done = list((tmp_path / "out/runs").rglob("result.json"))
+    assert manifest["runs_done"] == len(done) < 8
+    assert not (tmp_path / "out/metrics.csv").exists()
