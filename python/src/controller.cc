@@ -153,19 +153,16 @@ class PythonController final : public Controller, public SimulationAware {
                       .attr("Scenario")
                       .attr("_from_core")(ScenarioHandle{"", {}, scenario});
     } catch (const py::error_already_set& e) {
-      throw PythonControllerError(
-          fmt::format("controller '{}': {}", label_, DescribePythonError(e)));
+      const std::string message =
+          fmt::format("controller '{}': {}", label_, DescribePythonError(e));
+      ReleaseObjects();  // while the GIL is held: the members' destructors run without it
+      throw PythonControllerError(message);
     }
   }
 
   ~PythonController() override {
     py::gil_scoped_acquire gil;
-    object_ = py::object();
-    compute_ = py::object();
-    reset_ = py::object();
-    scenario_ = py::object();
-    error_ = py::object();
-    obs_cache_ = ObsCache{};
+    ReleaseObjects();
   }
 
   void AttachSimulation(const Simulation& simulation) override { simulation_ = &simulation; }
@@ -178,6 +175,16 @@ class PythonController final : public Controller, public SimulationAware {
   }
 
  private:
+  // Drops every Python reference (GIL held).
+  void ReleaseObjects() {
+    object_ = py::object();
+    compute_ = py::object();
+    reset_ = py::object();
+    scenario_ = py::object();
+    error_ = py::object();
+    obs_cache_ = ObsCache{};
+  }
+
   [[noreturn]] void Fail(std::string message) {
     throw PythonControllerError(fmt::format("controller '{}': {}", label_, message));
   }

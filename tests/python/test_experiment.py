@@ -193,3 +193,15 @@ except KeyboardInterrupt:
     done = list((tmp_path / "out/runs").rglob("result.json"))
     assert manifest["runs_done"] == len(done) < 8
     assert not (tmp_path / "out/metrics.csv").exists()
+
+
+def test_a_controller_that_cannot_be_copied_fails_its_runs(exp_file):
+    class NoCopy(PythonPd):
+        def __deepcopy__(self, memo):
+            raise TypeError("holds a socket")
+
+    with pytest.raises(rotorlab.ControllerError) as e:
+        rotorlab.run_experiment(exp_file, controllers={"nocopy": NoCopy()}, jobs=2)
+    assert len(e.value.failures) == 4
+    assert all(f[3] == "controller 'nocopy': TypeError: holds a socket" for f in e.value.failures)
+    assert len(e.value.result.metrics["seed"]) == 4  # dlsdf's runs
