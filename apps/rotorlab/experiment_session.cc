@@ -41,17 +41,6 @@ nlohmann::json MachineJson() {
           {"os", fmt::format("{} {} {}", u.sysname, u.release, u.machine)}};
 }
 
-// Labels become folder names; anything but [A-Za-z0-9._-] becomes '_'.
-std::string SafeName(const std::string& label) {
-  std::string out = label;
-  for (char& c : out) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '.' || c == '_' || c == '-';
-    if (!ok) c = '_';
-  }
-  return out;
-}
-
 // Everything one execution needs, in one place for its steps.
 class Session {
  public:
@@ -384,12 +373,7 @@ int Session::Execute() {
 }  // namespace
 
 std::string UtcNow() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
+  return io::UtcNow();
 }
 
 nlohmann::json PluginsJson() {
@@ -435,9 +419,7 @@ void CheckPluginsMatch(const nlohmann::json& manifest, const std::string& where,
 }
 
 fs::path RunDir(const fs::path& out, const RunSpec& run, bool sweep) {
-  fs::path dir = out / "runs";
-  if (sweep) dir /= fmt::format("grid-{}", run.grid_point);
-  return dir / SafeName(run.scenario) / SafeName(run.controller) / fmt::format("seed-{}", run.seed);
+  return io::RunDirectory(out, run, sweep);
 }
 
 int RunExperimentSession(const ExperimentPlan& plan, const SessionOptions& opt,

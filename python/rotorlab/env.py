@@ -90,7 +90,21 @@ def _default_reward(obs, action, info):
 _EnvBase = _gym.Env if _gym is not None else object
 
 
-class QuadrotorEnv(_EnvBase):
+class _Closing:
+    """close() (nothing to release: the simulations go with the object) and `with` support."""
+
+    def close(self):
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+
+class QuadrotorEnv(_Closing, _EnvBase):
     """One simulation as a Gymnasium-style environment.
 
     scenario: a Scenario, a name or a path (its sensors, estimator, observer, disturbances and
@@ -172,18 +186,8 @@ class QuadrotorEnv(_EnvBase):
     def render(self):
         return None
 
-    def close(self):
-        pass
 
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False
-
-
-class VecEnv:
+class VecEnv(_Closing):
     """num_envs independent simulations of one scenario, stepped together.
 
     step(actions) takes a float64 array of shape (num_envs, 4) (or fill env.actions, the
@@ -236,12 +240,3 @@ class VecEnv:
         """Each env's current episode seed."""
         return self._core.seeds
 
-    def close(self):
-        pass
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False

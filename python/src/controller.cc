@@ -17,7 +17,6 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -455,25 +454,6 @@ py::tuple Simulate(const ScenarioHandle& handle, py::object controller, std::str
 
 // ---- run_experiment ----
 
-std::string SafeName(const std::string& label) {
-  std::string s = label;
-  for (char& c : s) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '.' || c == '_' || c == '-';
-    if (!ok) c = '_';
-  }
-  return s;
-}
-
-std::string UtcNow() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 // The experiment folder `rotorlab run --out` writes (docs/experiment-output.md), for the runs of
 // one run_experiment call: manifest.json, runs/<scenario>/<controller>/seed-<n>/result.json and
 // scenario.yaml, the first seed's trace.csv and trace_window.csv, and once every run is done
@@ -503,14 +483,13 @@ class ExperimentFolder {
         fs::remove(out_ / f);
       }
     }
-    started_ = UtcNow();
+    started_ = io::UtcNow();
     fs::create_directories(out_);
     io::WriteJsonAtomic(manifest, Manifest("running"));
   }
 
   std::filesystem::path RunDir(const RunSpec& run) const {
-    return out_ / "runs" / SafeName(run.scenario) / SafeName(run.controller) /
-           fmt::format("seed-{}", run.seed);
+    return io::RunDirectory(out_, run, false);
   }
 
   // A finished run (serialised by the runner).
@@ -532,7 +511,7 @@ class ExperimentFolder {
     }
     nlohmann::json m = Manifest(status);
     m["runs_done"] = records.size();
-    m["ended_utc"] = UtcNow();
+    m["ended_utc"] = io::UtcNow();
     io::WriteJsonAtomic(out_ / "manifest.json", m);
   }
 

@@ -654,6 +654,22 @@ std::string MetricsCsv(const std::vector<RunRecord>& records,
 
 // ------------------------------------------------------------------ public API
 
+std::filesystem::path RunDirectory(const std::filesystem::path& out, const RunSpec& run,
+                                   bool sweep) {
+  const auto safe = [](const std::string& label) {
+    std::string name = label;
+    for (char& c : name) {
+      const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '.' || c == '_' || c == '-';
+      if (!ok) c = '_';
+    }
+    return name;
+  };
+  std::filesystem::path dir = out / "runs";
+  if (sweep) dir /= fmt::format("grid-{}", run.grid_point);
+  return dir / safe(run.scenario) / safe(run.controller) / fmt::format("seed-{}", run.seed);
+}
+
 std::string FormatMetricsCsv(const std::vector<RunRecord>& records) {
   return MetricsCsv(records, {}, nullptr);
 }

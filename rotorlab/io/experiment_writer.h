@@ -8,6 +8,7 @@
 // byte-identical whatever the number of worker threads; the timing lives only in the per-run JSON,
 // the timing block of summary.json and the execution-time column of summary.md.
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -26,6 +27,11 @@ namespace rotorlab::io {
 // config reader forbids ',', '"' and newlines in them). Throws std::invalid_argument when two
 // records share an index or a record lacks a MetricTable() entry (a bug upstream, not data).
 std::string FormatMetricsCsv(const std::vector<RunRecord>& records);
+
+// A run's folder under an experiment's output folder `out`: runs/<scenario>/<controller>/seed-<n>,
+// with grid-<p>/ after runs/ in a sweep; in the labels anything but [A-Za-z0-9._-] becomes '_'.
+std::filesystem::path RunDirectory(const std::filesystem::path& out, const RunSpec& run,
+                                   bool sweep);
 
 // One run's record, every field including the measured timing; doubles are stored exactly
 // (shortest round trip) and metrics as an object name -> number | null.

@@ -60,4 +60,8 @@ void WriteJsonAtomic(const std::filesystem::path& path, const nlohmann::json& va
 // Parses a JSON file; throws std::runtime_error naming the path when it cannot be read or parsed.
 nlohmann::json ReadJsonFile(const std::filesystem::path& path);
 
+// The current UTC time in ISO 8601 ("2026-12-13T09:30:00Z"): the manifests' started_utc and
+// ended_utc (the CLI's and the Python module's). The system clock, read at the edge only.
+std::string UtcNow();
+
 }  // namespace rotorlab::io
