@@ -40,6 +40,16 @@ ScenarioParams LoadWithOptions(const SimulateOptions& opt) {
 
 }  // namespace
 
+void PrintEarlyEnd(std::string_view scenario_name, const SimResult& r) {
+  if (r.status.exit == SimExit::kDiverged) {
+    fmt::print(stderr, "{}: diverged at t = {:.3f} s ({})\n", scenario_name, r.status.end_time_s,
+               DivergenceReasonName(r.status.reason));
+  } else if (r.status.exit == SimExit::kBatteryEmpty) {
+    fmt::print(stderr, "{}: the battery emptied at t = {:.3f} s\n", scenario_name,
+               r.status.end_time_s);
+  }
+}
+
 void RegisterSimulate(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand("simulate", "Run one scenario; write log.csv and summary.json");
@@ -72,16 +82,13 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
 
     try {
       io::WriteRunOutputs(opt->out_dir, scenario, result, log,
-                          io::RunOutputInfo{opt->scenario, ROTORLAB_GIT_DESCRIBE});
+                          io::RunOutputInfo{opt->scenario, ROTORLAB_GIT_DESCRIBE, std::nullopt});
     } catch (const std::exception& e) {
       fmt::print(stderr, "rotorlab simulate: {}\n", e.what());
       exit_code = kExitFailure;
       return;
     }
-    if (result.status.exit == SimExit::kDiverged) {
-      fmt::print(stderr, "{}: diverged at t = {:.3f} s ({})\n", scenario.name,
-                 result.status.end_time_s, DivergenceReasonName(result.status.reason));
-    }
+    PrintEarlyEnd(scenario.name, result);
     fmt::print("{}: {} with {} (seed {}): {} at t = {:.3f} s, {:.0f}x real time -> {}\n",
                opt->scenario, scenario.name, ControllerName(scenario.controller), scenario.seed,
                SimExitName(result.status.exit), result.status.end_time_s, result.real_time_factor,

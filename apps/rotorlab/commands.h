@@ -6,10 +6,12 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rotorlab/experiment/experiment_plan.h"
 #include "rotorlab/sim/scenario.h"
+#include "rotorlab/sim/simulator.h"
 
 namespace rotorlab::cli {
 
@@ -21,6 +23,7 @@ void RegisterList(CLI::App& app, int& exit_code);
 void RegisterDescribe(CLI::App& app, int& exit_code);
 void RegisterValidate(CLI::App& app, int& exit_code);
 void RegisterSimulate(CLI::App& app, int& exit_code);
+void RegisterReplay(CLI::App& app, int& exit_code);
 void RegisterAnalyze(CLI::App& app, int& exit_code);
 void RegisterExportFll(CLI::App& app, int& exit_code);
 void RegisterRun(CLI::App& app, int& exit_code);
@@ -34,6 +37,10 @@ void RegisterView(CLI::App& app, int& exit_code);
 // `rotorlab report DIR` (cmd_report.cc), also the last step of `reproduce` and `run --report`:
 // prints its errors (one line) and returns the exit code.
 int WriteExperimentReport(const std::string& dir, int jobs, const std::string& gnuplot, bool quiet);
+
+// One line on stderr when a run of `simulate` or `replay` ended before its horizon (diverged or the
+// battery emptied): a result, not an error (cmd_simulate.cc).
+void PrintEarlyEnd(std::string_view scenario_name, const SimResult& result);
 
 // --seeds N >= 1 and --jobs N >= 0 (0: all cores); throws ConfigError naming the flag.
 void CheckSeedsAndJobs(const std::optional<int>& seeds, int jobs);

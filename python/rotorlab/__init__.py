@@ -185,7 +185,8 @@ class Log(dict):
 
 class Result:
     """One run: `log` (log.csv's columns), `metrics` (summary.json's), `summary` (all of
-    summary.json), `status` ("completed" or "diverged"), `scenario` (what ran)."""
+    summary.json), `status` ("completed", "diverged" or "battery_empty"), `scenario` (what
+    ran)."""
 
     def __init__(self, log, summary, scenario_yaml, scenario):
         self.log = Log(log)

@@ -115,7 +115,8 @@ class QuadrotorEnv(_Closing, _EnvBase):
     reset() without a seed takes the previous seed + 1.
 
     step(): one outer-loop (control) period, `periods` inner ticks with the action held.
-    terminated on divergence (info["reason"]), truncated at the scenario's horizon. obs is a
+    terminated on divergence (env.reason) or an empty battery, truncated at the scenario's
+    horizon. obs is a
     float64 vector laid out as observation_names; info carries t, the truth (truth_names), the
     reference (reference_names) and clipped.
     """
@@ -167,7 +168,7 @@ class QuadrotorEnv(_Closing, _EnvBase):
 
     @property
     def status(self):
-        """"running", "completed" (truncated) or "diverged" (terminated)."""
+        """"running", "completed" (truncated), "diverged" or "battery_empty" (terminated)."""
         return self._core.status
 
     @property

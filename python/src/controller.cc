@@ -441,8 +441,9 @@ py::tuple Simulate(const ScenarioHandle& handle, py::object controller, std::str
     RaiseControllerError(failure + " (the run was abandoned; nothing written)", cause);
   }
   owned.reset();
-  const io::RunOutputInfo info{handle.source.empty() ? scenario.name : handle.source,
-                               ROTORLAB_GIT_DESCRIBE};
+  io::RunOutputInfo info;
+  info.scenario_file = handle.source.empty() ? scenario.name : handle.source;
+  info.git = ROTORLAB_GIT_DESCRIBE;
   nlohmann::json summary;
   {
     py::gil_scoped_release release;

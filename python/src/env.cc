@@ -134,7 +134,11 @@ class Stepper {
     return sim_.StepRotorSpeeds(Vec4(a[0], a[1], a[2], a[3]), periods_);
   }
 
-  bool terminated() const { return sim_.status().exit == SimExit::kDiverged; }
+  // A terminal state: diverged, or the battery emptied (a scenario with `battery`).
+  bool terminated() const {
+    const SimExit e = sim_.status().exit;
+    return e == SimExit::kDiverged || e == SimExit::kBatteryEmpty;
+  }
   bool truncated() const { return sim_.status().exit == SimExit::kCompleted; }
   bool clipped() const { return sim_.last_command_saturated(); }
   const Observation& observation() const { return sim_.observation(); }

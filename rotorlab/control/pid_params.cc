@@ -47,10 +47,13 @@ void PidParams::Declare(ParamDeclaration<PidParams>& d) {
       .Doc("tilt cap of the thrust vector");
   d.Field("min_thrust_frac", &P::min_thrust_frac)
       .Range({0.0, 1.0, false, true})
-      .Doc("minimum collective thrust, as a fraction of 4 `max_rotor_thrust_N`");
+      .Note("and times 4 `max_rotor_thrust_N` below the hover thrust m g")
+      .Doc(
+          "minimum collective thrust, as a fraction of 4 `max_rotor_thrust_N` (the `hummingbird`, "
+          "thrust-to-weight 10, needs less than 0.098)");
   d.Field("max_thrust_frac", &P::max_thrust_frac)
       .Range({0.0, 1.0, true, false})
-      .Note("and > `min_thrust_frac`")
+      .Note("and > `min_thrust_frac`, and times 4 `max_rotor_thrust_N` above m g")
       .Doc("maximum collective thrust, likewise");
   d.Field("attitude_p", &P::attitude_p)
       .Unit("1/s")

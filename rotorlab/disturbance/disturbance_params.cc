@@ -111,7 +111,9 @@ void RotorLossParams::Declare(ParamDeclaration<RotorLossParams>& d) {
   using P = RotorLossParams;
   d.Field("rotor", &P::rotor)
       .Closed(1, 4)
-      .Doc("rotor index (1 = +x_B, 2 = −y_B, 3 = −x_B, 4 = +y_B)");
+      .Doc(
+          "rotor index (in the \"+\" layout 1 = +x_B, 2 = −y_B, 3 = −x_B, 4 = +y_B; [rotor "
+          "layouts](conventions.md#rotor-layouts))");
   d.Field("effectiveness", &P::effectiveness).Range({0.0, 1.0, true, false}).Doc("η");
   d.Field("start_s", &P::start_s).Unit("s").NonNegative().Doc("onset");
 }

@@ -14,9 +14,15 @@ nlohmann::json RunSummaryJson(const ScenarioParams& s, const SimResult& r, const
   nlohmann::json j;
   j["rotorlab_version"] = VersionString();
   j["git"] = info.git;
+  if (info.replay) j["mode"] = "replay";
   j["scenario"] = s.name;
   j["scenario_file"] = info.scenario_file;
-  j["controller"] = s.controller.name();
+  if (info.replay) {
+    j["commands_file"] = info.replay->commands_file;
+    j["command_rows"] = info.replay->command_rows;
+  } else {
+    j["controller"] = s.controller.name();
+  }
   j["seed"] = s.seed;
   j["horizon_s"] = s.horizon_s;
   j["exit_status"] = SimExitName(r.status.exit);
@@ -31,6 +37,11 @@ nlohmann::json RunSummaryJson(const ScenarioParams& s, const SimResult& r, const
   j["saturation_fraction"] = r.inner_ticks > 0 ? static_cast<double>(r.saturated_ticks) /
                                                      static_cast<double>(r.inner_ticks)
                                                : 0.0;
+  j["plant"] = {{"aero", s.aero.enabled},
+                {"ground_effect", s.ground_effect.enabled},
+                {"battery", s.battery.enabled}};
+  if (info.replay) return j;  // no controller: no compute cost, nothing to score
+
   j["controller_compute_time"] = {{"calls", r.controller_timing.calls},
                                   {"mean_us", r.controller_timing.mean_us},
                                   {"p99_us", r.controller_timing.p99_us},

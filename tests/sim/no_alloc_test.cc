@@ -13,9 +13,8 @@
 namespace rotorlab {
 namespace {
 
-void ExpectNoAllocationInSteps(const ScenarioParams& s) {
-  auto controller = MakeScenarioController(s);
-  Simulation sim(s, *controller);
+// Steps `sim` through its scenario, counting allocations after 200 warm-up steps.
+void ExpectNoAllocationInSteps(Simulation& sim, const ScenarioParams& s) {
   SimLog log(LogCapacity(s));
   for (int i = 0; i < 200 && sim.Tick(log); ++i) {
   }
@@ -24,6 +23,12 @@ void ExpectNoAllocationInSteps(const ScenarioParams& s) {
   }
   EXPECT_EQ(testing::StopCountingAllocations(), 0) << "heap allocations inside Simulation::Tick()";
   EXPECT_EQ(sim.status().exit, SimExit::kCompleted);
+}
+
+void ExpectNoAllocationInSteps(const ScenarioParams& s) {
+  auto controller = MakeScenarioController(s);
+  Simulation sim(s, *controller);
+  ExpectNoAllocationInSteps(sim, s);
 }
 
 TEST(NoAllocation, CountingWorks) {
@@ -230,5 +235,56 @@ TEST(NoAllocation, FullStackWithOutageLatencyLidarAndAdaptation) {
   EXPECT_LE(run.adapted_steps, 22000);
   ExpectGainsInRange(*controller);
 }
+TEST(NoAllocation, AeroGroundEffectBatteryAndAnyLayout) {
+  ScenarioParams s;
+  s.horizon_s = 6.0;
+  s.airframe = HummingbirdAirframe();
+  s.aero.enabled = true;
+  s.ground_effect.enabled = true;
+  s.battery.enabled = true;
+  WindParams wind;
+  wind.start_s = 1.0;
+  wind.drag_coeff_Nspm.setZero();
+  wind.turbulence = TurbulenceModel::kDryden;
+  s.disturbances = {wind};
+  ExpectNoAllocationInSteps(s);
+}
+
+// The step API's Step(), Step(command) and StepRotorSpeeds with the aerodynamics, ground effect
+// and the battery on.
+TEST(NoAllocation, StepApiWithAeroGroundEffectAndBattery) {
+  ScenarioParams s;
+  s.horizon_s = 3.0;
+  s.airframe = HummingbirdAirframe();
+  s.aero.enabled = true;
+  s.ground_effect.enabled = true;
+  s.battery.enabled = true;
+  s.controller = ControllerConfig("dlsdf");
+  Simulation sim(s);
+  for (int i = 0; i < 100; ++i) sim.Step();
+  const Vec4 hover = Vec4::Constant(s.airframe.hover_rotor_speed());
+  const Command thrust{s.airframe.hover_thrust_N(), Vec3::Zero()};
+  testing::StartCountingAllocations();
+  while (!sim.done()) {
+    sim.Step();
+    sim.Step(thrust, 2);
+    sim.StepRotorSpeeds(hover, 2);
+  }
+  EXPECT_EQ(testing::StopCountingAllocations(), 0) << "heap allocations inside the step API";
+  EXPECT_EQ(sim.status().exit, SimExit::kCompleted);
+}
+
+TEST(NoAllocation, Replay) {
+  ScenarioParams s;
+  s.horizon_s = 3.0;
+  RotorCommandSchedule c;
+  for (int k = 0; k <= 3000; ++k) {
+    c.t_s.push_back(0.001 * k);
+    c.command_radps.push_back(Vec4::Constant(s.airframe.hover_rotor_speed() * (1.0 + 1e-4 * k)));
+  }
+  Simulation sim(s, c);
+  ExpectNoAllocationInSteps(sim, s);
+}
+
 }  // namespace
 }  // namespace rotorlab
