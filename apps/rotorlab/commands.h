@@ -38,11 +38,6 @@ void RegisterView(CLI::App& app, int& exit_code);
 // prints its errors (one line) and returns the exit code.
 int WriteExperimentReport(const std::string& dir, int jobs, const std::string& gnuplot, bool quiet);
 
-// Loads a scenario with --set overrides, switching to `controller` (with its defaults) when it
-// names a different controller than the file. Throws ConfigError for bad input.
-ScenarioParams LoadScenarioWithController(const std::string& file, const std::string& controller,
-                                          const std::vector<std::string>& overrides);
-
 // One line on stderr when a run of `simulate` or `replay` ended before its horizon (diverged or the
 // battery emptied): a result, not an error (cmd_simulate.cc).
 void PrintEarlyEnd(std::string_view scenario_name, const SimResult& result);
