@@ -262,16 +262,7 @@ void Session::RunTimingPass(ExperimentSummary& summary) const {
     fmt::print(stderr, "{}: timing pass: {} controllers replayed on recorded inputs\n", plan_.name,
                plan_.groups.size());
   }
-  const std::size_t seeds = plan_.seeds.size();
-  std::vector<std::size_t> measured;
-  std::vector<const ScenarioParams*> scenarios;
-  for (std::size_t g = 0; g < plan_.groups.size() && g < summary.groups.size(); ++g) {
-    if (summary.groups[g].runs == 0 || g * seeds >= plan_.runs.size()) continue;
-    measured.push_back(g);
-    scenarios.push_back(&plan_.runs[g * seeds].params);
-  }
-  const std::vector<ReplayTiming> timings = MeasureControllerReplays(scenarios);
-  for (std::size_t i = 0; i < measured.size(); ++i) summary.groups[measured[i]].replay = timings[i];
+  rotorlab::RunTimingPass(plan_, summary);
 }
 
 int Session::Execute() {

@@ -703,7 +703,15 @@ py::dict RunExperiment(const std::string& experiment, std::optional<int> seed_co
   result["failures"] = failed;
   result["runs"] = plan.runs.size();
   if (failures.empty()) {
-    const ExperimentSummary summary = SummarizeExperiment(plan, records);
+    ExperimentSummary summary = SummarizeExperiment(plan, records);
+    // The Table 6 execution time from the timing pass, as `rotorlab run` measures it; a Python
+    // controller's groups keep the in-loop measurement (a replay would time the interpreter).
+    {
+      py::gil_scoped_release release;
+      RunTimingPass(plan, summary, [](const ScenarioParams& s) {
+        return !s.controller.Holds<PythonControllerParams>();
+      });
+    }
     result["summary"] = JsonToPython(io::SummaryToJson(plan, summary));
     if (folder) folder->Finish(records, &summary, "complete");
   } else {

@@ -8,6 +8,7 @@
 // table order, even when no run defines it (stats empty).
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -64,6 +65,14 @@ struct ExperimentSummary {
 // not a run of the plan (unknown labels or seed) or a second record of the same run.
 ExperimentSummary SummarizeExperiment(const ExperimentPlan& plan,
                                       const std::vector<RunRecord>& records);
+
+// The experiment's timing pass (experiment/timing.h, docs/experiment-output.md "timing"), as
+// `rotorlab run` and Python's run_experiment run it once every run has finished: the first seed of
+// every group that finished a run, and whose scenario `measurable` accepts (every one when it is
+// empty), replayed in interleaved rounds on this thread; fills those groups' `replay`. The others
+// keep the in-loop measurement.
+void RunTimingPass(const ExperimentPlan& plan, ExperimentSummary& summary,
+                   const std::function<bool(const ScenarioParams&)>& measurable = {});
 
 const GroupSummary* FindGroup(const ExperimentSummary& summary, std::string_view scenario,
                               std::string_view controller);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rotorlab/core/sim_log.h"
+#include "rotorlab/experiment/summary.h"
 #include "rotorlab/sim/simulator.h"
 
 namespace rotorlab {
@@ -170,6 +171,22 @@ std::vector<ReplayTiming> MeasureControllerReplays(
     std::vector<std::uint32_t>().swap(group.all_ns);
   }
   return out;
+}
+
+void RunTimingPass(const ExperimentPlan& plan, ExperimentSummary& summary,
+                   const std::function<bool(const ScenarioParams&)>& measurable) {
+  const std::size_t seeds = plan.seeds.size();
+  std::vector<std::size_t> measured;
+  std::vector<const ScenarioParams*> scenarios;
+  for (std::size_t g = 0; g < plan.groups.size() && g < summary.groups.size(); ++g) {
+    if (summary.groups[g].runs == 0 || g * seeds >= plan.runs.size()) continue;
+    const ScenarioParams& first = plan.runs[g * seeds].params;
+    if (measurable && !measurable(first)) continue;
+    measured.push_back(g);
+    scenarios.push_back(&first);
+  }
+  const std::vector<ReplayTiming> timings = MeasureControllerReplays(scenarios);
+  for (std::size_t i = 0; i < measured.size(); ++i) summary.groups[measured[i]].replay = timings[i];
 }
 
 }  // namespace rotorlab

@@ -606,6 +606,16 @@ void WriteTuning(std::string& out, const json& study) {
   if (t.contains("seeds") && t["seeds"].is_array()) {
     for (const json& s : t["seeds"]) seeds.push_back(s.dump());
   }
+  if (!t.value("done", true)) {
+    // Written by a caller that runs the experiment without its search (Python's run_experiment):
+    // the labels fly the experiment's own gains, and the page must not say they were tuned.
+    out += fmt::format(
+        "**Tuning not run**: this study's controllers are to be tuned with `{}` for `{}` on the "
+        "training seeds {}, but these runs were made without the search (only `rotorlab run` and "
+        "`rotorlab reproduce` tune), so every label flies the experiment's own gains.\n\n",
+        t.value("method", ""), t.value("objective", ""), JoinList(seeds));
+    return;
+  }
   out += fmt::format(
       "**Tuning**: each controller tuned with `{}` ({} evaluations at most, optimizer seed {}) for "
       "`{}` on the training seeds {}, disjoint from this experiment's seeds, which are therefore "

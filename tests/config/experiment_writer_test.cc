@@ -779,5 +779,42 @@ TEST(FindingsMarkdown, StrongestFirstFlippedToTheBetterSideAndHonestAboutNoise) 
   EXPECT_TRUE(FormatStudyPreambleMarkdown(FindingsSummary(f), "no-such-study").empty());
 }
 
+// A tuned study written without its search (Python's run_experiment) says so instead of claiming
+// tuned gains; once tuned it gives the table.
+TEST(FindingsMarkdown, TuningSaysWhetherTheSearchRan) {
+  json summary = FindingsSummary({});
+  json tuning = {{"objective", "mean(rmse_pos_tracking_m)"},
+                 {"method", "pio"},
+                 {"budget", 40},
+                 {"optimizer_seed", 1},
+                 {"seeds", {101, 102}},
+                 {"done", false},
+                 {"folder", "tuned/"},
+                 {"controllers",
+                  {{"smc",
+                    {{"params", {"controller.x.k=0.1:3"}},
+                     {"start", {0.5}},
+                     {"tuned", json::object()},
+                     {"objective_start", nullptr},
+                     {"objective_best", nullptr},
+                     {"evaluations", 0}}}}}};
+  summary["studies"][0]["tuning"] = tuning;
+  const std::string untuned = FormatStudyPreambleMarkdown(summary, "s");
+  EXPECT_NE(untuned.find("**Tuning not run**"), std::string::npos) << untuned;
+  EXPECT_NE(untuned.find("every label flies the experiment's own gains"), std::string::npos);
+  EXPECT_EQ(untuned.find("each controller tuned with"), std::string::npos) << untuned;
+  tuning["done"] = true;
+  tuning["controllers"]["smc"]["tuned"] = {{"controller.x.k", 0.25}};
+  tuning["controllers"]["smc"]["objective_start"] = 2.0;
+  tuning["controllers"]["smc"]["objective_best"] = 1.5;
+  tuning["controllers"]["smc"]["evaluations"] = 38;
+  summary["studies"][0]["tuning"] = tuning;
+  const std::string tuned = FormatStudyPreambleMarkdown(summary, "s");
+  EXPECT_NE(tuned.find("**Tuning**: each controller tuned with `pio`"), std::string::npos) << tuned;
+  EXPECT_NE(tuned.find("| `smc` | `controller.x.k` = 0.25 | 2.000 → 1.500 | 38 |"),
+            std::string::npos)
+      << tuned;
+}
+
 }  // namespace
 }  // namespace rotorlab::io

@@ -41,17 +41,24 @@ def test_registered_extra_label_writes_what_rotorlab_run_writes(tmp_path, exp_fi
     assert (tmp_path / "py/metrics.csv").read_bytes() == (tmp_path / "cli/metrics.csv").read_bytes()
     # summary.md's and summary.json's measured controller cost and wall time are never equal
     # between two executions; everything else is the same.
+    # Both run the timing pass (the Table 6 column: "median [p99 ...]", and the timer's own cost
+    # in the note under the table).
     def unmeasured(text):
         lines = [line for line in text.splitlines() if "µs per call" not in line]
-        return re.sub(r"\| [0-9.]+ \(p99 [0-9.]+\) \|", "| T |", "\n".join(lines))
+        text = re.sub(r"\| [0-9.]+ \[p99 [0-9.]+\] \|", "| T |", "\n".join(lines))
+        return re.sub(r"[0-9.]+ µs per reading pair", "T µs per reading pair", text)
 
     md = [unmeasured((tmp_path / d / "summary.md").read_text()) for d in ("py", "cli")]
-    assert md[0] == md[1] and "| T |" in md[0]
+    assert md[0] == md[1] and "| T |" in md[0] and "T µs per reading pair" in md[0]
     summaries = [json.loads((tmp_path / d / "summary.json").read_text()) for d in ("py", "cli")]
     for s in summaries:
         for g in s["groups"]:
-            assert set(g.pop("timing")) == {"controller_compute_mean_us",
-                                            "controller_compute_p99_us", "wall_time_mean_s"}
+            timing = g.pop("timing")
+            assert timing["method"] == "replay"
+            assert timing["controller_compute_median_us"] <= timing["controller_compute_p99_us"]
+            assert {"controller_compute_median_us", "controller_compute_p99_us",
+                    "controller_compute_mean_us", "in_loop_mean_us", "in_loop_p99_us",
+                    "wall_time_mean_s"} <= set(timing)
     assert summaries[0] == summaries[1]
     for run in ("s1-paper/smc/seed-2", "s0-nominal/dlsdf/seed-1"):
         for f in ("scenario.yaml",):
@@ -86,6 +93,12 @@ def test_python_controller_in_an_experiment_does_not_depend_on_jobs(tmp_path, ex
     # The runs' records treat it like a built-in: its timing is measured.
     rec = json.loads((tmp_path / "out/runs/s1-paper/mine/seed-2/result.json").read_text())
     assert rec["controller"] == "mine" and rec["controller_compute_time"]["calls"] > 0
+    # The timing pass replays the built-in controllers; a Python controller's groups keep the
+    # in-loop measurement (a replay would time the interpreter), and the table says which.
+    methods = {g["controller"]: g["timing"]["method"] for g in two.summary["groups"]}
+    assert methods == {"dlsdf": "replay", "mine": "in-loop"}
+    md = (tmp_path / "out/summary.md").read_text()
+    assert "(in-loop mean; p99" in md and "[p99" in md
 
 
 class FailsOnSeed2(PythonPd):
