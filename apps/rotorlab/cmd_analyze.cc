@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.h"
 #include "commands.h"
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/control/controller_registry.h"
@@ -17,6 +18,7 @@
 #include "rotorlab/control/lqr_params.h"
 #include "rotorlab/control/pd_params.h"
 #include "rotorlab/control/sliding_mode_params.h"
+#include "rotorlab/sim/gain_check.h"
 #include "rotorlab/sim/simulator.h"
 
 namespace rotorlab::cli {
@@ -166,7 +168,7 @@ json Analyze(const ScenarioParams& s) {
     out["outer_inner_bandwidth_ratio"] = wn_inner / wn_outer;
   }
   notes.push_back(
-      "observer poles and the joint error system of spec eq. 42 appear once a "
+      "observer poles and the joint error system of docs/model.md §12 (eq. 42) appear once a "
       "disturbance observer is configured");
   out["notes"] = notes;
   return out;
@@ -183,6 +185,7 @@ void RegisterAnalyze(CLI::App& app, int& exit_code) {
   cmd->callback([scenario, controller, &exit_code] {
     try {
       const ScenarioParams s = LoadScenarioWithController(*scenario, *controller, {});
+      PrintGainWarnings(*scenario, s);
       fmt::print("{}\n", Analyze(s).dump(2));
       exit_code = kExitOk;
     } catch (const ConfigError& e) {

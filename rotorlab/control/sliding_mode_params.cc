@@ -110,11 +110,13 @@ void SlidingModeParams::Declare(ParamDeclaration<SlidingModeParams>& d) {
   d.Field("exact_inverse_mapping", &P::exact_inverse_mapping)
       .Doc(
           "`true`: the exact inverse θ_d = atan2(a_f, w), φ_d = atan(−a_l cos θ_d / w), "
-          "U1 = m √(a_f² + a_l² + w²), horizontal accelerations tanh-saturated first (spec §6 "
+          "U1 = m √(a_f² + a_l² + w²), horizontal accelerations tanh-saturated first "
+          "(docs/model.md §6 "
           "alternative), instead of the tanh mapping");
   d.Field("surface_from_lqr", &P::surface_from_lqr)
       .Doc(
-          "`true`: λ of every channel is λ = (b² q/4)^¼ from the weights below (spec §8), and "
+          "`true`: λ of every channel is λ = (b² q/4)^¼ from the weights below (docs/model.md §8), "
+          "and "
           "the channels' `lambda` is ignored");
   d.Field("lqr_q_position", &P::lqr_q_position)
       .Range({0.0, 1e12, true, false})
@@ -125,7 +127,7 @@ void SlidingModeParams::Declare(ParamDeclaration<SlidingModeParams>& d) {
       .CheckedWhen([](const P& p) { return p.surface_from_lqr; }, "with `surface_from_lqr: true`")
       .Doc("q11, q33, q55 (b = l/J_φ, l/J_θ, 1/J_ψ, R = 1)");
   d.Field("adaptation", &P::adaptation)
-      .Doc("the observer-based gain and slope adaptation of spec §11.3 (off by default)");
+      .Doc("the observer-based gain and slope adaptation of docs/model.md §11.3 (off by default)");
 }
 
 ValidationIssues SlidingModeParams::Validate() const {

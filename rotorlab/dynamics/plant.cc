@@ -10,8 +10,8 @@ namespace rotorlab {
 void PlantOptions::Declare(ParamDeclaration<PlantOptions>& d) {
   d.Field("model", &PlantOptions::model, kPlantModelNames)
       .Doc(
-          "`full`: the nonlinear 6-DOF truth model (spec §2.3); `design`: the small-angle "
-          "control-design model (spec §2.4)");
+          "`full`: the nonlinear 6-DOF truth model (docs/model.md §2.3); `design`: the small-angle "
+          "control-design model (docs/model.md §2.4)");
   d.Field("motor_lag", &PlantOptions::motor_lag)
       .Doc(
           "first-order lag on each rotor speed with `motor_time_constant_s`; `false`: the rotors "

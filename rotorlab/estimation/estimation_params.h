@@ -120,7 +120,7 @@ void DeclareObserverSettings(ParamDeclaration<P>& d, Settings settings) {
        "discretisation",
        [settings](P& p) -> EsoDiscretisation& { return settings(p).discretisation; },
        kEsoDiscretisationNames)
-      .Doc("forward Euler (spec default) or exact zero-order hold");
+      .Doc("forward Euler (the default, docs/model.md §10.1) or exact zero-order hold");
 }
 
 // The step-size conditions that need the loop periods: both periods > 0 and, for Euler, ω_o·h ≤ 0.1

@@ -1,7 +1,8 @@
 # Edge module: figures (gnuplot) and the HTML report from an experiment's output files (issue 6).
 # It reads what io/ wrote and runs gnuplot as a child process; nothing here simulates.
 rotorlab_add_module(report
-  SOURCES results.cc figure_rules.cc figures.cc gnuplot.cc html.cc tables.cc viewer.cc viewer_page.cc report.cc
+  SOURCES results.cc figure_rules.cc figures.cc findings_html.cc gnuplot.cc html.cc tables.cc viewer.cc
+          viewer_page.cc report.cc
   DEPS core sim metrics experiment io config
   PUBLIC_LIBS nlohmann_json::nlohmann_json fmt::fmt)
 # The 3-D viewer (viewer.h) inlines three.js r111 and its OrbitControls from Debian's libjs-three

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "rotorlab/control/controller_registry.h"
+#include "rotorlab/report/findings_html.h"
 #include "rotorlab/report/slug.h"
 
 namespace rotorlab::report {
@@ -667,7 +668,22 @@ std::vector<ReportPage> FormatReportPages(const Results& results, const FigurePl
   };
 
   std::size_t studies_seen = 0;
+  bool findings_block = false;  // inside one of summary.md's findings blocks (findings_html.h)
   for (const Block& b : ParseMarkdown(r.summary_md)) {
+    // What the experiment shows, rendered from summary.json in place of its Markdown.
+    if (findings_block) {
+      findings_block = !(b.kind == Block::Kind::kParagraph && IsFindingsBlockEnd(b.text));
+      continue;
+    }
+    if (b.kind == Block::Kind::kParagraph) {
+      if (const std::optional<std::string> marker = FindingsMarker(b.text)) {
+        // A study's block follows its heading: emit() puts it into the study-intro hook of
+        // report.html and of the study's page alike.
+        emit(marker->empty() ? DifferencesFromPaperHtml(r) : StudyFindingsHtml(r, *marker));
+        findings_block = true;
+        continue;
+      }
+    }
     if (b.kind == Block::Kind::kH1) continue;  // the page header says it
     if (b.kind == Block::Kind::kH2) {
       close_section();
@@ -773,7 +789,7 @@ std::vector<ReportPage> FormatReportPages(const Results& results, const FigurePl
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
         "<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n",
-        EscapeHtml(title), kCss);
+        EscapeHtml(title), std::string(kCss) + std::string(FindingsCss()));
   };
 
   // report.html: the tables of every study, links to every figure, the appendix.

@@ -127,8 +127,9 @@ void EstimationParams::Declare(ParamDeclaration<EstimationParams>& d) {
           "the applied input Û that the observers (and the model-based estimator input) use "
           "comes from the controller's first-order rotor model (τ_m of the controller's "
           "airframe) when the plant has motor lag; `false`: Û = the mixer output (an ablation)");
-  d.Field("position_estimator", &P::position_estimator).Doc("the Kalman filter of spec §9");
-  d.Field("observer", &P::observer).Doc("the disturbance observer of spec §10");
+  d.Field("position_estimator", &P::position_estimator)
+      .Doc("the Kalman filter of docs/model.md §9");
+  d.Field("observer", &P::observer).Doc("the disturbance observer of docs/model.md §10");
 }
 
 ValidationIssues EstimationParams::Validate() const {
@@ -237,13 +238,25 @@ void ScenarioParams::Declare(ParamDeclaration<ScenarioParams>& d) {
   d.Field("disturbances", &P::disturbances)
       .Doc("disturbances, faults and uncertainty, applied together");
   d.Field("controller", &P::controller).Doc("the controller and its gains");
-  d.Field("sensors", &P::sensors).Doc("sensor noise, biases, GPS latency, LiDAR (spec §3)");
+  d.Field("sensors", &P::sensors)
+      .Doc("sensor noise, biases, GPS latency, LiDAR (docs/model.md §3)");
   d.Field("estimation", &P::estimation)
-      .Doc("state source, position estimator, disturbance observer (spec §9–§11)");
+      .Doc("state source, position estimator, disturbance observer (docs/model.md §9–§11)");
   d.Field("paper_mode", &P::paper_mode)
       .Doc(
-          "spec §15.2 paper mode: every controller except `dlsdf` gets the true state and no "
+          "docs/model.md §15.2 paper mode: every controller except `dlsdf` gets the true state and "
+          "no "
           "motor lag");
+  d.Field("metrics", &P::metrics).Doc("how the run is scored: the tracking phase");
+}
+
+void ScenarioMetricParams::Declare(ParamDeclaration<ScenarioMetricParams>& d) {
+  d.Field("tracking_start_s", &ScenarioMetricParams::tracking_start_s)
+      .Unit("s")
+      .NonNegative()
+      .Doc(
+          "start of the tracking phase [t, T] over which the `*_tracking` metrics (ISE, RMSE, max "
+          "error, chattering, control energy) are evaluated; null: the whole run");
 }
 
 ValidationIssues ScenarioParams::Validate() const {

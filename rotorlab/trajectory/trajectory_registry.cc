@@ -23,23 +23,23 @@ void RegisterBuiltinTrajectories(KindRegistry<TrajectoryKind>& registry) {
   RegisterTrajectory<HelixParams>(
       registry, {.name = "helix",
                  .description = "p = c + (r cos(w t + phase), r sin(w t + phase), z0 + v_z t) "
-                                "(spec §4.1, default)",
+                                "(docs/model.md §4.1, default)",
                  .make = Builds<HelixTrajectory, HelixParams>()});
-  RegisterTrajectory<CircleParams>(registry,
-                                   {.name = "circle",
-                                    .description = "the helix with v_z = 0 at height h (spec §4.2)",
-                                    .make = Builds<CircleTrajectory, CircleParams>()});
+  RegisterTrajectory<CircleParams>(
+      registry, {.name = "circle",
+                 .description = "the helix with v_z = 0 at height h (docs/model.md §4.2)",
+                 .make = Builds<CircleTrajectory, CircleParams>()});
   RegisterTrajectory<DiamondParams>(
       registry,
       {.name = "diamond",
-       .description = "four vertices joined by septic smooth-steps, stopping at each (spec §4.3)",
+       .description =
+           "four vertices joined by septic smooth-steps, stopping at each (docs/model.md §4.3)",
        .make = Builds<DiamondTrajectory, DiamondParams>()});
   RegisterTrajectory<HoverParams>(
-      registry,
-      {.name = "hover",
-       .description =
-           "constant position (a step from the initial condition), optional yaw step (§4.4)",
-       .make = Builds<HoverTrajectory, HoverParams>()});
+      registry, {.name = "hover",
+                 .description = "constant position (a step from the initial condition), optional "
+                                "yaw step (docs/model.md §4.4)",
+                 .make = Builds<HoverTrajectory, HoverParams>()});
   RegisterTrajectory<HoverParams>(registry, {.name = "step",
                                              .description = "alias of hover",
                                              .make = Builds<HoverTrajectory, HoverParams>(),

@@ -535,9 +535,16 @@ void ReportCli::CheckChromiumShowsTheTablesAndEveryFigure() {
   for (const std::string id :
        {"table6-tiny-s1-paper", "table2-tiny-s1-paper", "table6-tiny-s7-step",
         "table2-tiny-s7-step", "stats-s1-paper.fsmc", "stats-s1-paper.dlsdf", "stats-s7-step.fsmc",
-        "stats-s7-step.dlsdf", "manifest-table", "parameters", "controller-colours"}) {
+        "stats-s7-step.dlsdf", "manifest-table", "parameters", "controller-colours",
+        "findings-tiny", "differences-from-the-paper"}) {
     EXPECT_NE(html.find("id=\"" + id + "\""), std::string::npos) << id;
   }
+  // The findings blocks come from summary.json (findings_html.h), in place of summary.md's own
+  // rendering: their markers never reach the page, and the Findings appear once per scenario.
+  EXPECT_EQ(html.find("rotorlab:study-preamble"), std::string::npos);
+  EXPECT_EQ(html.find("rotorlab:end"), std::string::npos);
+  EXPECT_NE(html.find("<strong>Findings on <code>s1-paper</code></strong>"), std::string::npos);
+  EXPECT_NE(html.find("What differs between these controllers"), std::string::npos);
   // The figures are on the study's page, as inline SVG.
   const fs::path study_dom = dir_ / "study-dom.html";
   ASSERT_EQ(Chromium(dir_, "file://" + fs::absolute(Out() / "report-tiny.html").string(),
@@ -545,6 +552,18 @@ void ReportCli::CheckChromiumShowsTheTablesAndEveryFigure() {
             0)
       << ReadFile(dir_ / "chromium.err");
   const std::string study = ReadFile(study_dom);
+  // On both pages the study's findings block sits in issue 17's study-intro hook, before the
+  // first scenario.
+  for (const std::string* page : {&html, &study}) {
+    const std::size_t intro = page->find("id=\"intro-tiny\"");
+    const std::size_t findings = page->find("id=\"findings-tiny\"");
+    ASSERT_NE(intro, std::string::npos);
+    ASSERT_NE(findings, std::string::npos);
+    EXPECT_LT(intro, findings);
+    EXPECT_LT(findings, page->find("class=\"scenario\""));
+    EXPECT_EQ(page->find("rotorlab:study-preamble"), std::string::npos);
+    EXPECT_EQ(page->find("spec §"), std::string::npos);  // docs/model.md is cited instead
+  }
   const std::vector<std::string> ids = FigureIds(ReadFile(Out() / "report-tiny.html"));
   ASSERT_EQ(ids.size(), 13u);
   for (const std::string& id : ids) {
