@@ -37,6 +37,7 @@
 #include "rotorlab/core/state.h"
 #include "rotorlab/experiment/runner.h"
 #include "rotorlab/experiment/summary.h"
+#include "rotorlab/experiment/timing.h"
 #include "rotorlab/io/experiment_writer.h"
 #include "rotorlab/io/file_writer.h"
 #include "rotorlab/io/run_output.h"
@@ -600,6 +601,14 @@ py::dict RunExperiment(const std::string& experiment, std::optional<int> seed_co
     load.extra_controllers.push_back(std::move(def));
   }
   const ExperimentPlan plan = LoadPlan(experiment, load);
+  for (const ExperimentStudy& study : plan.studies) {
+    if (study.tuning) {
+      RaiseConfigError(fmt::format(
+          "{}: study '{}' is tuned before it runs, which `rotorlab run` does (its tuning phase is "
+          "the CLI's); run it with the CLI, or give the tuned controller file it writes",
+          experiment, study.name));
+    }
+  }
   for (const RunSpec& run : plan.runs) {
     if (run.params.controller.Holds<PythonControllerParams>() &&
         !python_objects.contains(run.controller)) {
@@ -703,7 +712,27 @@ py::dict RunExperiment(const std::string& experiment, std::optional<int> seed_co
   result["failures"] = failed;
   result["runs"] = plan.runs.size();
   if (failures.empty()) {
-    const ExperimentSummary summary = SummarizeExperiment(plan, records);
+    ExperimentSummary summary = SummarizeExperiment(plan, records);
+    {
+      // The Table 6 timing pass of `rotorlab run` (experiment/timing.h), for the groups of
+      // registered controllers; a Python controller's group keeps its in-loop timing (the replay
+      // builds its controllers from the registry).
+      py::gil_scoped_release release;
+      const std::size_t seed_count_per_group = plan.seeds.size();
+      std::vector<std::size_t> measured;
+      std::vector<const ScenarioParams*> scenarios;
+      for (std::size_t g = 0; g < plan.groups.size() && g < summary.groups.size(); ++g) {
+        if (summary.groups[g].runs == 0 || g * seed_count_per_group >= plan.runs.size()) continue;
+        const ScenarioParams& params = plan.runs[g * seed_count_per_group].params;
+        if (params.controller.Holds<PythonControllerParams>()) continue;
+        measured.push_back(g);
+        scenarios.push_back(&params);
+      }
+      const std::vector<ReplayTiming> timings = MeasureControllerReplays(scenarios);
+      for (std::size_t i = 0; i < measured.size(); ++i) {
+        summary.groups[measured[i]].replay = timings[i];
+      }
+    }
     result["summary"] = JsonToPython(io::SummaryToJson(plan, summary));
     if (folder) folder->Finish(records, &summary, "complete");
   } else {

@@ -42,16 +42,16 @@ def test_registered_extra_label_writes_what_rotorlab_run_writes(tmp_path, exp_fi
     # summary.md's and summary.json's measured controller cost and wall time are never equal
     # between two executions; everything else is the same.
     def unmeasured(text):
-        lines = [line for line in text.splitlines() if "µs per call" not in line]
-        return re.sub(r"\| [0-9.]+ \(p99 [0-9.]+\) \|", "| T |", "\n".join(lines))
+        lines = [line for line in text.splitlines() if "µs" not in line]
+        return re.sub(r"\| [0-9.]+ [\[(]p99 [0-9.]+[\])] \|", "| T |", "\n".join(lines))
 
     md = [unmeasured((tmp_path / d / "summary.md").read_text()) for d in ("py", "cli")]
     assert md[0] == md[1] and "| T |" in md[0]
     summaries = [json.loads((tmp_path / d / "summary.json").read_text()) for d in ("py", "cli")]
+    methods = []
     for s in summaries:
-        for g in s["groups"]:
-            assert set(g.pop("timing")) == {"controller_compute_mean_us",
-                                            "controller_compute_p99_us", "wall_time_mean_s"}
+        methods.append([g.pop("timing")["method"] for g in s["groups"]])
+    assert methods[0] == methods[1] == ["replay"] * 4  # the CLI's timing pass, in both
     assert summaries[0] == summaries[1]
     for run in ("s1-paper/smc/seed-2", "s0-nominal/dlsdf/seed-1"):
         for f in ("scenario.yaml",):
@@ -79,8 +79,9 @@ def test_python_controller_in_an_experiment_does_not_depend_on_jobs(tmp_path, ex
     assert pd.resets == 0  # every run flew its own copy
     labels = list(one.metrics["controller"])
     assert labels.count("mine") == 4 and labels.count("dlsdf") == 4
-    groups = {(g["scenario"], g["controller"]) for g in one.summary["groups"]}
-    assert ("s1-paper", "mine") in groups
+    methods = {(g["scenario"], g["controller"]): g["timing"]["method"] for g in one.summary["groups"]}
+    # The timing pass replays registered controllers; a Python one keeps its in-loop timing.
+    assert methods[("s1-paper", "mine")] == "in-loop" and methods[("s1-paper", "dlsdf")] == "replay"
     yaml = (tmp_path / "out/runs/s0-nominal/mine/seed-1/scenario.yaml").read_text()
     assert "name: python" in yaml and 'class: "conftest.PythonPd"' in yaml
     # The runs' records treat it like a built-in: its timing is measured.
@@ -205,3 +206,8 @@ def test_a_controller_that_cannot_be_copied_fails_its_runs(exp_file):
     assert len(e.value.failures) == 4
     assert all(f[3] == "controller 'nocopy': TypeError: holds a socket" for f in e.value.failures)
     assert len(e.value.result.metrics["seed"]) == 4  # dlsdf's runs
+
+
+def test_tuned_studies_are_left_to_the_cli():
+    with pytest.raises(rotorlab.ConfigError, match="is tuned before it runs"):
+        rotorlab.run_experiment("reproduce")
