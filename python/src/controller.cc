@@ -37,6 +37,7 @@
 #include "rotorlab/core/state.h"
 #include "rotorlab/experiment/runner.h"
 #include "rotorlab/experiment/summary.h"
+#include "rotorlab/experiment/timing.h"
 #include "rotorlab/io/experiment_writer.h"
 #include "rotorlab/io/file_writer.h"
 #include "rotorlab/io/run_output.h"
@@ -600,6 +601,14 @@ py::dict RunExperiment(const std::string& experiment, std::optional<int> seed_co
     load.extra_controllers.push_back(std::move(def));
   }
   const ExperimentPlan plan = LoadPlan(experiment, load);
+  for (const ExperimentStudy& study : plan.studies) {
+    if (study.tuning) {
+      RaiseConfigError(fmt::format(
+          "{}: study '{}' is tuned before it runs, which `rotorlab run` does (its tuning phase is "
+          "the CLI's); run it with the CLI, or give the tuned controller file it writes",
+          experiment, study.name));
+    }
+  }
   for (const RunSpec& run : plan.runs) {
     if (run.params.controller.Holds<PythonControllerParams>() &&
         !python_objects.contains(run.controller)) {

@@ -607,11 +607,12 @@ void WriteTuning(std::string& out, const json& study) {
     for (const json& s : t["seeds"]) seeds.push_back(s.dump());
   }
   if (!t.value("done", true)) {
-    // Written by a caller that runs the experiment without its search (Python's run_experiment):
-    // the labels fly the experiment's own gains, and the page must not say they were tuned.
+    // A plan summarised without its search (a library caller that runs a tuned study's plan as
+    // it was read; the CLI tunes it first, Python refuses it): the labels fly the experiment's own
+    // gains, and the page must not say they were tuned.
     out += fmt::format(
         "**Tuning not run**: this study's controllers are to be tuned with `{}` for `{}` on the "
-        "training seeds {}, but these runs were made without the search (only `rotorlab run` and "
+        "training seeds {}, but these runs were made without the search (`rotorlab run` and "
         "`rotorlab reproduce` tune), so every label flies the experiment's own gains.\n\n",
         t.value("method", ""), t.value("objective", ""), JoinList(seeds));
     return;
