@@ -292,6 +292,14 @@ class ExperimentReader {
     return nullptr;
   }
 
+  // The entry `name` of the mapping `node` (at `key`), which must be there.
+  const Entry& RequireEntry(const std::vector<Entry>& entries, std::string_view name,
+                            const YAML::Node& node, const std::string& key) const {
+    const Entry* e = FindEntry(entries, name);
+    if (e == nullptr) Fail(node, key, fmt::format("missing required key '{}'", name));
+    return *e;
+  }
+
   std::string ReadString(const YAML::Node& node, const std::string& key) const {
     if (!node.IsScalar()) Fail(node, key, fmt::format("expected a string, got {}", Describe(node)));
     return node.Scalar();
@@ -710,8 +718,7 @@ class ExperimentReader {
       }
       const std::vector<Entry> entries = MapEntries(item, key, kStudyKeys, "in a study");
       ExperimentStudy study;
-      const Entry* name = FindEntry(entries, "name");
-      if (name == nullptr) Fail(item, key, "missing required key 'name'");
+      const Entry* name = &RequireEntry(entries, "name", item, key);
       study.name = ReadLabel(name->value, JoinKey(key, "name"), "study name");
       for (std::size_t j = 0; j < plan_.studies.size(); ++j) {
         if (plan_.studies[j].name == study.name) {
@@ -723,10 +730,8 @@ class ExperimentReader {
       if (const Entry* e = FindEntry(entries, "title")) {
         study.title = ReadString(e->value, JoinKey(key, "title"));
       }
-      const Entry* scenarios = FindEntry(entries, "scenarios");
-      const Entry* controllers = FindEntry(entries, "controllers");
-      if (scenarios == nullptr) Fail(item, key, "missing required key 'scenarios'");
-      if (controllers == nullptr) Fail(item, key, "missing required key 'controllers'");
+      const Entry* scenarios = &RequireEntry(entries, "scenarios", item, key);
+      const Entry* controllers = &RequireEntry(entries, "controllers", item, key);
       study.scenarios = ReadScenarioList(scenarios->value, JoinKey(key, "scenarios"));
       study.controllers = ReadControllerList(controllers->value, JoinKey(key, "controllers"));
       if (const Entry* e = FindEntry(entries, "design")) {
@@ -750,10 +755,8 @@ class ExperimentReader {
            fmt::format("expected a mapping with 'factors' and 'cells', got {}", Describe(node)));
     }
     const std::vector<Entry> entries = MapEntries(node, key, kDesignKeys, "in a design");
-    const Entry* factors = FindEntry(entries, "factors");
-    const Entry* cells = FindEntry(entries, "cells");
-    if (factors == nullptr) Fail(node, key, "missing required key 'factors'");
-    if (cells == nullptr) Fail(node, key, "missing required key 'cells'");
+    const Entry* factors = &RequireEntry(entries, "factors", node, key);
+    const Entry* cells = &RequireEntry(entries, "cells", node, key);
     FactorialDesign design;
     const std::string fkey = JoinKey(key, "factors");
     RequireList(factors->value, fkey, "factors");
@@ -765,10 +768,8 @@ class ExperimentReader {
              fmt::format("expected a mapping with 'name' and 'levels', got {}", Describe(item)));
       }
       const std::vector<Entry> fe = MapEntries(item, ikey, kFactorKeys, "in a design factor");
-      const Entry* name = FindEntry(fe, "name");
-      const Entry* levels = FindEntry(fe, "levels");
-      if (name == nullptr) Fail(item, ikey, "missing required key 'name'");
-      if (levels == nullptr) Fail(item, ikey, "missing required key 'levels'");
+      const Entry* name = &RequireEntry(fe, "name", item, ikey);
+      const Entry* levels = &RequireEntry(fe, "levels", item, ikey);
       DesignFactor factor;
       factor.name = ReadLabel(name->value, JoinKey(ikey, "name"), "factor name");
       for (const DesignFactor& seen : design.factors) {
@@ -862,10 +863,8 @@ class ExperimentReader {
              fmt::format("expected a mapping with 'from' and 'to', got {}", Describe(gain->value)));
       }
       const std::vector<Entry> ge = MapEntries(gain->value, gkey, kGainKeys, "in a design gain");
-      const Entry* from = FindEntry(ge, "from");
-      const Entry* to = FindEntry(ge, "to");
-      if (from == nullptr) Fail(gain->value, gkey, "missing required key 'from'");
-      if (to == nullptr) Fail(gain->value, gkey, "missing required key 'to'");
+      const Entry* from = &RequireEntry(ge, "from", gain->value, gkey);
+      const Entry* to = &RequireEntry(ge, "to", gain->value, gkey);
       for (const auto& [entry, slot] :
            {std::pair{from, &design.gain_from}, std::pair{to, &design.gain_to}}) {
         const std::string k = JoinKey(gkey, entry->name);
@@ -898,9 +897,7 @@ class ExperimentReader {
     const std::vector<Entry> entries = MapEntries(node, key, kTuningKeys, "in a tuning block");
     StudyTuning t;
     for (const char* required : {"objective", "budget", "seeds", "params"}) {
-      if (FindEntry(entries, required) == nullptr) {
-        Fail(node, key, fmt::format("missing required key '{}'", required));
-      }
+      (void)RequireEntry(entries, required, node, key);
     }
     const Entry* objective = FindEntry(entries, "objective");
     t.objective = ReadString(objective->value, JoinKey(key, "objective"));

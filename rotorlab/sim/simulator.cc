@@ -624,15 +624,7 @@ const Observation& Simulation::Step(const Command& command, int periods) {
         command.thrust_N, command.tau_B.x(), command.tau_B.y(), command.tau_B.z()));
   }
   const auto start = std::chrono::steady_clock::now();
-  const MixerOutput mixed = mixer_.Mix(command);
-  for (int k = 0; k < periods && !done(); ++k) {
-    mix_ = mixed;
-    ApplyMix();
-    FinishTick(*owned_log_);
-    AdvanceToControlTick();
-  }
-  step_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return observation_;
+  return HoldMix(mixer_.Mix(command), periods, start);
 }
 
 const Observation& Simulation::StepRotorSpeeds(const Vec4& rotor_speeds, int periods) {
@@ -644,7 +636,13 @@ const Observation& Simulation::StepRotorSpeeds(const Vec4& rotor_speeds, int per
         rotor_speeds[0], rotor_speeds[1], rotor_speeds[2], rotor_speeds[3]));
   }
   const auto start = std::chrono::steady_clock::now();
-  const MixerOutput mixed = MixRotorSpeeds(rotor_speeds);
+  return HoldMix(MixRotorSpeeds(rotor_speeds), periods, start);
+}
+
+// The caller's command held for `periods` control periods (fewer when the run ends first); the
+// step's wall time counts from `start`, before the mixing, as Step() counts the controller.
+const Observation& Simulation::HoldMix(const MixerOutput& mixed, int periods,
+                                       std::chrono::steady_clock::time_point start) {
   for (int k = 0; k < periods && !done(); ++k) {
     mix_ = mixed;
     ApplyMix();

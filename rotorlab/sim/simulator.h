@@ -40,6 +40,7 @@
 //     commands of a built-in controller, the step API logs exactly what Simulate() logs.
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -238,6 +239,8 @@ class Simulation {
   // Rotor-speed commands clipped to the airframe's limits, with the thrusts and the achieved
   // command of the nominal rotor map (StepRotorSpeeds and a replay).
   MixerOutput MixRotorSpeeds(const Vec4& rotor_speeds) const;
+  const Observation& HoldMix(const MixerOutput& mixed, int periods,
+                             std::chrono::steady_clock::time_point start);
   // A replay's mix for the tick at t (advances replay_row_).
   void MixReplayCommand(double t);
   // Loads the battery with the rotors' shaft power at t_n and caps the rotor command at its limit.

@@ -1,4 +1,5 @@
-rotorlab_add_test(test_sim SOURCES simulator_test.cc scenario_test.cc step_api_test.cc DEPS sim LABELS unit)
+rotorlab_add_test(test_sim SOURCES simulator_test.cc scenario_test.cc step_api_test.cc DEPS sim
+                  LIBS rotorlab_test_sim_runs LABELS unit)
 # Sensors, estimator and observers in the closed loop (T-E6, NIS, state source, paper mode).
 rotorlab_add_test(test_sim_estimation SOURCES observer_closed_loop_test.cc DEPS sim LABELS unit)
 # Counting operator new needs its own binary: the replacement is global.

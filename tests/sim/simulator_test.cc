@@ -7,6 +7,7 @@
 
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/control/pd_controller.h"
+#include "sim_runs.h"
 
 namespace rotorlab {
 namespace {
@@ -20,22 +21,10 @@ ScenarioParams ShortHelix(double horizon = 20.0) {
 }
 
 SimLog RunScenario(const ScenarioParams& s, SimResult* result = nullptr) {
-  auto controller = MakeScenarioController(s);
-  SimLog log;
-  const SimResult r = Simulate(s, *controller, log);
-  if (result) *result = r;
-  return log;
+  return testing::SimulateToLog(s, result);
 }
 
-bool BitwiseEqual(const SimLog& a, const SimLog& b) {
-  if (a.rows() != b.rows()) return false;
-  for (std::size_t c = 0; c < kLogColumnCount; ++c) {
-    const auto ca = a.column(static_cast<LogColumn>(c));
-    const auto cb = b.column(static_cast<LogColumn>(c));
-    if (std::memcmp(ca.data(), cb.data(), ca.size() * sizeof(double)) != 0) return false;
-  }
-  return true;
-}
+using testing::BitwiseEqual;
 
 TEST(Simulator, HoverAtRestStaysAtRest) {
   ScenarioParams s;

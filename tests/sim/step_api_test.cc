@@ -16,18 +16,13 @@
 #include "rotorlab/control/sliding_mode_params.h"
 #include "rotorlab/disturbance/disturbance_params.h"
 #include "rotorlab/sim/simulator.h"
+#include "sim_runs.h"
 
 namespace rotorlab {
 namespace {
 
 bool SameLog(const SimLog& a, const SimLog& b) {
-  if (a.rows() != b.rows()) return false;
-  for (std::size_t c = 0; c < kLogColumnCount; ++c) {
-    const auto ca = a.column(static_cast<LogColumn>(c));
-    const auto cb = b.column(static_cast<LogColumn>(c));
-    if (std::memcmp(ca.data(), cb.data(), ca.size() * sizeof(double)) != 0) return false;
-  }
-  return true;
+  return testing::BitwiseEqual(a, b);
 }
 
 // S1-like: estimator in the loop, the D1 disturbance, a short horizon.
@@ -43,11 +38,7 @@ ScenarioParams Helix(const char* controller, double horizon = 6.0) {
 }
 
 SimLog Reference(const ScenarioParams& s, SimResult* result = nullptr) {
-  auto controller = MakeScenarioController(s);
-  SimLog log;
-  const SimResult r = Simulate(s, *controller, log);
-  if (result) *result = r;
-  return log;
+  return testing::SimulateToLog(s, result);
 }
 
 TEST(StepApi, RegisteredControllerGivesTheLogOfSimulate) {
