@@ -340,11 +340,14 @@ std::string Header(const Results& r) {
   return out;
 }
 
-std::string ControllerLegend(const Results& r) {
+// The controllers' swatches in the order the groups list them; `only` (when not empty) keeps the
+// legend to those labels, as a study's page shows just its own controllers.
+std::string ControllerLegend(const Results& r, const std::vector<std::string>& only = {}) {
   std::vector<std::string> seen;
   std::string out = "<div class=\"legend\" id=\"controller-colours\">";
   for (const GroupRun& g : r.groups) {
     if (std::find(seen.begin(), seen.end(), g.controller) != seen.end()) continue;
+    if (!only.empty() && std::find(only.begin(), only.end(), g.controller) == only.end()) continue;
     seen.push_back(g.controller);
     out += fmt::format(
         "<span><span class=\"swatch\" style=\"background:{}\"></span><code>{}</code></span>",
@@ -592,9 +595,11 @@ std::vector<ReportPage> FormatReportPages(const Results& results, const FigurePl
   std::set<std::size_t> placed;
 
   std::vector<std::string> study_names, study_titles;
+  std::vector<std::vector<std::string>> study_controllers;
   for (const json& s : r.summary["studies"]) {
     study_names.push_back(s.value("name", ""));
     study_titles.push_back(s.value("title", ""));
+    study_controllers.push_back(s.value("controllers", std::vector<std::string>{}));
   }
   // Each study's page: its part of summary.md, with its figures inline.
   std::vector<std::string> study_body(study_names.size());
@@ -849,16 +854,14 @@ std::vector<ReportPage> FormatReportPages(const Results& results, const FigurePl
     p += fmt::format(
         "<header id=\"top\">\n<p class=\"up\"><a href=\"report.html\">← report.html</a> "
         "(experiment <code>{}</code>: every study, the statistics, the "
-        "parameters)</p>\n<h1>{}</h1>\n"
-        "<p class=\"lead\">Study <code>{}</code></p>\n</header>\n",
-        EscapeHtml(r.summary.value("name", "experiment")), EscapeHtml(study_titles[k]),
-        EscapeHtml(study_names[k]));
+        "parameters)</p>\n<h1>{}</h1>\n</header>\n",
+        EscapeHtml(r.summary.value("name", "experiment")), EscapeHtml(study_titles[k]));
     p += "<nav id=\"contents\">\n<h2>Contents</h2>\n<ol>\n";
     for (const auto& [id, title] : study_contents[k]) {
       p += fmt::format("<li><a href=\"#{}\">{}</a></li>\n", id, EscapeHtml(title));
     }
-    p += "</ol>\n<p>Controller colours, the same in every figure:</p>\n" + ControllerLegend(r) +
-         "</nav>\n<main>\n";
+    p += "</ol>\n<p>Controller colours, the same in every figure:</p>\n" +
+         ControllerLegend(r, study_controllers[k]) + "</nav>\n<main>\n";
     p += fmt::format("<section class=\"study\" id=\"study-{}\">\n", Slug(study_names[k]));
     if (study_body[k].empty()) {
       p += fmt::format("<div class=\"study-intro\" id=\"intro-{}\"></div>\n", Slug(study_names[k]));
