@@ -151,7 +151,7 @@ int MergeCommand(const MergeOptions& opt) {
           throw BadInput(fmt::format("{}: {}", result.string(), e.what()));
         }
         if (record.index != run.index || record.scenario != run.scenario ||
-            record.controller != run.controller || record.seed != run.seed) {
+            record.controller != run.controller || record.seed != run.seed()) {
           throw BadInput(fmt::format("{}: belongs to another run (index {}), not to run {}",
                                      result.string(), record.index, run.index));
         }

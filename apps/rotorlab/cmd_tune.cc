@@ -17,17 +17,11 @@
 // Library work is in rotorlab/experiment/tuning.h; this file reads the inputs, resolves scenarios
 // (config layer) and writes files.
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <atomic>
-#include <cerrno>
-#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <limits>
@@ -48,9 +42,9 @@
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/experiment/tuning.h"
 #include "rotorlab/io/file_writer.h"
+#include "rotorlab/io/tuning_writer.h"
 #include "rotorlab/optim/minimizer_registry.h"
-
-extern char** environ;
+#include "rotorlab/report/gnuplot.h"
 
 namespace rotorlab::cli {
 namespace {
@@ -379,37 +373,35 @@ void PlotConvergence(const fs::path& out, const Problem& p, const TuneOptions& o
       kFailurePenalty, title, positive ? "set logscale y\n" : "", plot, plot);
   io::WriteFileAtomic(out / "convergence.gp", script);
 
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addchdir_np(&actions, out.c_str());
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "convergence.log",
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  char arg0[] = "gnuplot";
-  char arg1[] = "convergence.gp";
-  char* argv[] = {arg0, arg1, nullptr};
-  pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  int status = 0;
-  const bool ran = spawned == 0 && waitpid(pid, &status, 0) == pid;
-  const bool ok = ran && WIFEXITED(status) && WEXITSTATUS(status) == 0 &&
-                  fs::exists(out / "convergence.png.tmp") &&
-                  fs::exists(out / "convergence.svg.tmp");
-  if (ok) {
+  // The report's gnuplot runner: its failure message carries gnuplot's first stderr lines.
+  std::string failure;
+  if (const std::optional<fs::path> gnuplot = report::FindProgram("gnuplot"); !gnuplot) {
+    failure = "gnuplot not found on PATH (Debian package gnuplot-nox)";
+  } else {
+    try {
+      for (const std::string& w : report::RunGnuplot(*gnuplot, out, {"convergence.gp"}, 1)) {
+        fmt::print(stderr, "rotorlab tune: gnuplot: {}\n", w);
+      }
+    } catch (const report::ToolError& e) {
+      failure = e.what();
+    }
+  }
+  if (failure.empty() &&
+      !(fs::exists(out / "convergence.png.tmp") && fs::exists(out / "convergence.svg.tmp"))) {
+    failure = "gnuplot wrote no figure";
+  }
+  if (failure.empty()) {
     fs::rename(out / "convergence.png.tmp", out / "convergence.png");
     fs::rename(out / "convergence.svg.tmp", out / "convergence.svg");
-    fs::remove(out / "convergence.log");
     return;
   }
-  fs::remove(out / "convergence.png.tmp");
-  fs::remove(out / "convergence.svg.tmp");
+  std::error_code ec;
+  fs::remove(out / "convergence.png.tmp", ec);
+  fs::remove(out / "convergence.svg.tmp", ec);
   fmt::print(stderr,
              "rotorlab tune: warning: no convergence figure ({}); run `gnuplot convergence.gp` in "
-             "{} (log: convergence.log)\n",
-             spawned != 0 ? fmt::format("cannot run gnuplot: {}", std::strerror(spawned))
-                          : "gnuplot failed",
-             out.string());
+             "{}\n",
+             failure, out.string());
 }
 
 nlohmann::json ManifestJson(const Problem& p, const TuneOptions& opt, const std::string& started,
@@ -497,7 +489,7 @@ int TuneCommand(const TuneOptions& opt) {
   std::size_t evaluations_done = 0;
   const TuningProgress progress = [&](const std::vector<TuningEvaluation>& history) {
     evaluations_done = history.size();
-    io::WriteFileAtomic(out / "history.csv", FormatHistoryCsv(p.params, p.objective, history));
+    io::WriteFileAtomic(out / "history.csv", io::FormatHistoryCsv(p.params, p.objective, history));
     if (!opt.quiet && history.size() >= next_report) {
       while (next_report <= history.size()) next_report += report_every;
       fmt::print(stderr, "tune: {}/{} evaluations, best objective {:.6g}\n", history.size(),
@@ -532,22 +524,22 @@ int TuneCommand(const TuneOptions& opt) {
 
   try {
     io::WriteFileAtomic(out / "history.csv",
-                        FormatHistoryCsv(p.params, p.objective, result.history));
+                        io::FormatHistoryCsv(p.params, p.objective, result.history));
     io::WriteFileAtomic(out / "tuned.yaml", TunedControllerYaml(p, opt, result));
     fs::create_directories(out / "scenarios");
     for (std::size_t i = 0; i < p.scenarios.size(); ++i) {
       io::WriteFileAtomic(out / "scenarios" / (p.scenarios[i] + ".yaml"), p.scenario_yaml[i]);
     }
     io::WriteFileAtomic(out / "experiment.yaml", ComparisonExperimentYaml(p, opt, result));
-    io::WriteFileAtomic(out / "holdout.csv", FormatHoldoutCsv(p.objective, holdout));
-    HoldoutReportInfo info;
+    io::WriteFileAtomic(out / "holdout.csv", io::FormatHoldoutCsv(p.objective, holdout));
+    io::HoldoutReportInfo info;
     info.controller = opt.controller;
     info.method = opt.method;
     info.optimizer_seed = opt.optimizer_seed;
     info.evaluations = result.search.evaluations;
     info.tuning_seeds = p.tuning_seeds;
     info.tuned_overrides = result.best_overrides;
-    io::WriteFileAtomic(out / "holdout.md", FormatHoldoutMarkdown(p.objective, holdout, info));
+    io::WriteFileAtomic(out / "holdout.md", io::FormatHoldoutMarkdown(p.objective, holdout, info));
     PlotConvergence(out, p, opt, result);
 
     nlohmann::json m = ManifestJson(p, opt, started, "complete", jobs);

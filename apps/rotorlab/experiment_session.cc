@@ -189,7 +189,7 @@ int Session::Prepare() {
         if (opt_.logs && !fs::exists(Dir(run) / "log.csv")) continue;  // rerun for its log
         RunRecord record = io::RunRecordFromJson(io::ReadJsonFile(result));
         if (record.index != run.index || record.scenario != run.scenario ||
-            record.controller != run.controller || record.seed != run.seed) {
+            record.controller != run.controller || record.seed != run.seed()) {
           throw BadInput(fmt::format("{}: belongs to another run (index {}), not to run {}",
                                      result.string(), record.index, run.index));
         }
@@ -225,7 +225,7 @@ void Session::OnRunDone(const RunRecord& record, const SimLog* log) {
     fs::create_directories(dir);
     io::WriteLogCsv(*log, dir / "log.csv");
   }
-  if (log != nullptr && opt_.traces && run.seed == plan_.seeds.front()) {
+  if (log != nullptr && opt_.traces && run.seed() == plan_.seeds.front()) {
     fs::create_directories(dir);
     io::WriteRunTraces(dir, run.params, *log);  // what `rotorlab report` draws
   }

@@ -191,7 +191,7 @@ MpiWorld::Outcome MpiWorld::Run(const ExperimentPlan& plan, int jobs, std::atomi
       // mismatch means the ranks loaded different plans.
       if (record.index >= plan.runs.size() || plan.runs[record.index].scenario != record.scenario ||
           plan.runs[record.index].controller != record.controller ||
-          plan.runs[record.index].seed != record.seed) {
+          plan.runs[record.index].seed() != record.seed) {
         throw std::runtime_error(
             fmt::format("sent run {} ({} / {}, seed {}), which is not that run of this plan",
                         record.index, record.scenario, record.controller, record.seed));

@@ -13,6 +13,7 @@
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/experiment/tuning.h"
 #include "rotorlab/io/file_writer.h"
+#include "rotorlab/io/tuning_writer.h"
 #include "rotorlab/optim/minimizer_registry.h"
 
 namespace rotorlab::cli {
@@ -197,7 +198,7 @@ int TuneStudies(ExperimentPlan& plan, const fs::path& out, int jobs, bool quiet,
           c.objective_start = result.history.front().score.objective;
         }
         io::WriteFileAtomic(dir / (c.label + "-history.csv"),
-                            FormatHistoryCsv(params, objective, result.history));
+                            io::FormatHistoryCsv(params, objective, result.history));
         io::WriteFileAtomic(dir / (c.label + ".yaml"), ControllerFileYaml(t, c, study));
         if (!quiet) {
           fmt::print(stderr, "{}: tuned {} ({} evaluations, {}): {} -> {} on seeds {}\n",

@@ -499,7 +499,7 @@ class ExperimentFolder {
     const RunSpec& run = plan_.runs[record.index];
     const std::filesystem::path dir = RunDir(run);
     std::filesystem::create_directories(dir);
-    if (run.seed == plan_.seeds.front()) io::WriteRunTraces(dir, run.params, log);
+    if (run.seed() == plan_.seeds.front()) io::WriteRunTraces(dir, run.params, log);
     io::WriteFileAtomic(dir / "scenario.yaml", DumpScenarioYaml(run.params));
     io::WriteJsonAtomic(dir / "result.json", io::RunRecordToJson(record));
   }
@@ -707,7 +707,7 @@ py::dict RunExperiment(const std::string& experiment, std::optional<int> seed_co
             [](const Failure& a, const Failure& b) { return a.index < b.index; });
   for (const Failure& f : failures) {
     const RunSpec& run = plan.runs[f.index];
-    failed.append(py::make_tuple(run.scenario, run.controller, run.seed, f.message));
+    failed.append(py::make_tuple(run.scenario, run.controller, run.seed(), f.message));
   }
   result["failures"] = failed;
   result["runs"] = plan.runs.size();

@@ -1069,17 +1069,10 @@ class ExperimentReader {
       const ScenarioParams params =
           Resolve(scenarios_.at(group.scenario), controllers_.at(group.controller));
       for (const std::uint64_t seed : plan_.seeds) {
-        RunSpec run;
-        run.index = plan_.runs.size();
-        run.scenario = group.scenario;
-        run.controller = group.controller;
-        run.seed = seed;
-        run.params = params;
-        run.params.seed = seed;
+        const RunSpec& run = AddRun(plan_, group.scenario, group.controller, params, seed);
         hash.Add(run.scenario);
         hash.Add(run.controller);
         hash.Add(DumpScenarioYaml(run.params));
-        plan_.runs.push_back(std::move(run));
       }
     }
     // A tuned study's runs depend on its tuning (deterministic given the spec): hash the spec.

@@ -18,19 +18,22 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rotorlab/sim/scenario.h"
 
 namespace rotorlab {
 
+// Made by AddRun (below), the one place a plan's runs are built.
 struct RunSpec {
   std::size_t index = 0;
-  std::string scenario;    // scenario label
-  std::string controller;  // controller-variant label
-  std::uint64_t seed = 1;
-  ScenarioParams params;       // fully resolved, params.seed == seed
+  std::string scenario;        // scenario label
+  std::string controller;      // controller-variant label
+  ScenarioParams params;       // fully resolved; params.seed is the run's seed (stored once)
   std::size_t grid_point = 0;  // a sweep's grid point (experiment/sweep.h); 0 outside sweeps
+
+  std::uint64_t seed() const { return params.seed; }
 };
 
 struct RunGroup {
@@ -125,5 +128,19 @@ struct ExperimentPlan {
   // runs' params are then defaults, and nothing may be read from them.
   bool params_resolved = true;
 };
+
+// Appends run plan.runs.size(): (scenario, controller) flown with `params` on `seed`, which it
+// stores as params.seed. Used by the experiment reader, the tuner and a sweep's plan.json reader.
+inline RunSpec& AddRun(ExperimentPlan& plan, std::string scenario, std::string controller,
+                       ScenarioParams params, std::uint64_t seed, std::size_t grid_point = 0) {
+  RunSpec& run = plan.runs.emplace_back();
+  run.index = plan.runs.size() - 1;
+  run.scenario = std::move(scenario);
+  run.controller = std::move(controller);
+  run.params = std::move(params);
+  run.params.seed = seed;
+  run.grid_point = grid_point;
+  return run;
+}
 
 }  // namespace rotorlab

@@ -91,8 +91,8 @@ struct StudyValues {
 class StudyFindings {
  public:
   StudyFindings(const ExperimentPlan& plan, const ExperimentStudy& study,
-                const GroupMetricValues& values, std::vector<Finding>& out)
-      : plan_(plan), study_(study), values_(values), out_(out) {}
+                const GroupMetricValues& values, std::size_t samples, std::vector<Finding>& out)
+      : plan_(plan), study_(study), values_(values), samples_(samples), out_(out) {}
 
   void Compute() {
     for (std::size_t si = 0; si < study_.scenarios.size(); ++si) {
@@ -148,7 +148,7 @@ class StudyFindings {
   StudyValues Values(std::size_t scenario, std::string_view metric) const {
     StudyValues out;
     const std::size_t row = MetricRow(metric);
-    out.seeds = plan_.seeds.size();
+    out.seeds = samples_;
     for (std::size_t c = 0; c < study_.controllers.size(); ++c) {
       const std::optional<std::size_t> g = Group(scenario, c);
       out.by_controller.push_back(g ? values_(*g, row) : empty_);
@@ -353,6 +353,7 @@ class StudyFindings {
   const ExperimentPlan& plan_;
   const ExperimentStudy& study_;
   const GroupMetricValues& values_;
+  std::size_t samples_;  // the length of every value span: seeds (grid points × seeds pooled)
   std::vector<Finding>& out_;
   std::span<const std::optional<double>> empty_;
 };
@@ -391,10 +392,12 @@ std::string_view VerdictName(Verdict verdict) {
   return "no detectable difference";
 }
 
-std::vector<Finding> ComputeFindings(const ExperimentPlan& plan, const GroupMetricValues& values) {
+std::vector<Finding> ComputeFindings(const ExperimentPlan& plan, const GroupMetricValues& values,
+                                     std::optional<std::size_t> samples) {
   std::vector<Finding> out;
+  const std::size_t n = samples.value_or(plan.seeds.size());
   for (const ExperimentStudy& study : plan.studies)
-    StudyFindings(plan, study, values, out).Compute();
+    StudyFindings(plan, study, values, n, out).Compute();
   return out;
 }
 

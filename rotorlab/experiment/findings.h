@@ -96,7 +96,10 @@ using GroupMetricValues =
 // Every finding of every study, in study order; within a study, scenario by scenario: the pairs
 // (in the study's controller order, a before b), then, for a design, the main effects, the gain,
 // the attributions and the interaction, each metric in HeadlineMetrics() order.
-std::vector<Finding> ComputeFindings(const ExperimentPlan& plan, const GroupMetricValues& values);
+// `samples`: the length of every group's value span (plan.seeds.size() when not given; a sweep's
+// pooled view has grid points × seeds).
+std::vector<Finding> ComputeFindings(const ExperimentPlan& plan, const GroupMetricValues& values,
+                                     std::optional<std::size_t> samples = std::nullopt);
 
 // Relative strength of a finding for ordering sentences: |mean_diff| / max(|mean_a|, |mean_b|)
 // (0 when both means are 0).

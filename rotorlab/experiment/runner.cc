@@ -17,7 +17,7 @@ RunRecord ExecuteRun(const RunSpec& run, SimLog& log, const ControllerFactory& m
   record.index = run.index;
   record.scenario = run.scenario;
   record.controller = run.controller;
-  record.seed = run.seed;
+  record.seed = run.seed();
   record.exit = result.status.exit;
   record.reason = result.status.reason;
   record.end_time_s = result.status.end_time_s;

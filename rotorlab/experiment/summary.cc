@@ -177,6 +177,19 @@ ExperimentSummary SummarizeExperiment(const ExperimentPlan& plan,
                                       const std::vector<RunRecord>& records) {
   std::map<std::uint64_t, std::size_t> seed_pos;
   for (std::size_t i = 0; i < plan.seeds.size(); ++i) seed_pos.emplace(plan.seeds[i], i);
+  SamplePairing by_seed;
+  by_seed.samples = plan.seeds.size();
+  by_seed.slot = [&seed_pos](const RunRecord& r) -> std::optional<std::size_t> {
+    const auto s = seed_pos.find(r.seed);
+    if (s == seed_pos.end()) return std::nullopt;
+    return s->second;
+  };
+  return SummarizeExperiment(plan, records, by_seed);
+}
+
+ExperimentSummary SummarizeExperiment(const ExperimentPlan& plan,
+                                      const std::vector<RunRecord>& records,
+                                      const SamplePairing& pairing) {
   std::map<GroupKey, std::size_t> group_pos;
   for (std::size_t i = 0; i < plan.groups.size(); ++i) {
     group_pos.emplace(GroupKey{plan.groups[i].scenario, plan.groups[i].controller}, i);
@@ -185,16 +198,16 @@ ExperimentSummary SummarizeExperiment(const ExperimentPlan& plan,
   // A record outside the plan or a second record of one run means the caller mixed results of
   // different plans (or resumed wrongly): summarising them would silently pair the wrong runs.
   std::vector<std::vector<const RunRecord*>> slots(
-      plan.groups.size(), std::vector<const RunRecord*>(plan.seeds.size(), nullptr));
+      plan.groups.size(), std::vector<const RunRecord*>(pairing.samples, nullptr));
   for (const RunRecord& r : records) {
     const auto g = group_pos.find(GroupKey{r.scenario, r.controller});
-    const auto s = seed_pos.find(r.seed);
-    if (g == group_pos.end() || s == seed_pos.end()) {
+    const std::optional<std::size_t> s = pairing.slot(r);
+    if (g == group_pos.end() || !s || *s >= pairing.samples) {
       throw std::invalid_argument(
           fmt::format("SummarizeExperiment: record {} ({} / {}, seed {}) is not in the plan",
                       r.index, r.scenario, r.controller, r.seed));
     }
-    const RunRecord*& slot = slots[g->second][s->second];
+    const RunRecord*& slot = slots[g->second][*s];
     if (slot != nullptr) {
       throw std::invalid_argument(
           fmt::format("SummarizeExperiment: two records for {} / {}, seed {}", r.scenario,
@@ -210,7 +223,7 @@ ExperimentSummary SummarizeExperiment(const ExperimentPlan& plan,
   const std::span<const MetricInfo> table = MetricTable();
   ExperimentSummary out;
   out.baseline = plan.baseline;
-  out.runs_planned = plan.groups.size() * plan.seeds.size();
+  out.runs_planned = plan.groups.size() * pairing.samples;
   out.runs_done = records.size();
   out.groups.reserve(plan.groups.size());
   for (std::size_t gi = 0; gi < plan.groups.size(); ++gi) {
@@ -264,9 +277,12 @@ ExperimentSummary SummarizeExperiment(const ExperimentPlan& plan,
     }
     out.groups.push_back(std::move(gs));
   }
-  out.findings = ComputeFindings(plan, [&](std::size_t g, std::size_t row) {
-    return std::span<const std::optional<double>>(runs[g].values[row]);
-  });
+  out.findings = ComputeFindings(
+      plan,
+      [&](std::size_t g, std::size_t row) {
+        return std::span<const std::optional<double>>(runs[g].values[row]);
+      },
+      pairing.samples);
   return out;
 }
 

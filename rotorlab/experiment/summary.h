@@ -66,6 +66,17 @@ struct ExperimentSummary {
 ExperimentSummary SummarizeExperiment(const ExperimentPlan& plan,
                                       const std::vector<RunRecord>& records);
 
+// Which runs of different groups are paired: `samples` slots per group and the slot of a record
+// (nullopt: not a run of the plan). SummarizeExperiment pairs by seed (the seed's position in
+// plan.seeds); a sweep's pooled view pairs by (grid point, seed) without touching the records.
+struct SamplePairing {
+  std::size_t samples = 0;
+  std::function<std::optional<std::size_t>(const RunRecord&)> slot;
+};
+ExperimentSummary SummarizeExperiment(const ExperimentPlan& plan,
+                                      const std::vector<RunRecord>& records,
+                                      const SamplePairing& pairing);
+
 // The experiment's timing pass (experiment/timing.h, docs/experiment-output.md "timing"), as
 // `rotorlab run` and Python's run_experiment run it once every run has finished: the first seed of
 // every group that finished a run, and whose scenario `measurable` accepts (every one when it is

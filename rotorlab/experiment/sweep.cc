@@ -329,11 +329,9 @@ SweepSummary SummarizeSweep(const SweepPlan& sweep, const std::vector<RunRecord>
   std::map<std::uint64_t, std::size_t> seed_pos;
   for (std::size_t i = 0; i < seeds; ++i) seed_pos.emplace(plan.seeds[i], i);
 
-  // Each record by point; for the pooled view its seed becomes the (point, seed) pair's position,
-  // so SummarizeExperiment pairs candidate and baseline on the same point and seed.
+  // Each record by point; the pooled view pairs candidate and baseline on the same point and seed
+  // (its sample slot is the (point, seed) pair's position), the records keep their own seeds.
   std::vector<std::vector<RunRecord>> by_point(points);
-  std::vector<RunRecord> pooled;
-  pooled.reserve(records.size());
   for (const RunRecord& r : records) {
     if (r.index >= plan.runs.size()) {
       Bad(fmt::format("SummarizeSweep: record {} is past the sweep's {} runs", r.index,
@@ -341,14 +339,12 @@ SweepSummary SummarizeSweep(const SweepPlan& sweep, const std::vector<RunRecord>
     }
     const RunSpec& run = plan.runs[r.index];
     const auto s = seed_pos.find(r.seed);
-    if (run.scenario != r.scenario || run.controller != r.controller || run.seed != r.seed ||
+    if (run.scenario != r.scenario || run.controller != r.controller || run.seed() != r.seed ||
         s == seed_pos.end()) {
       Bad(fmt::format("SummarizeSweep: record {} ({} / {}, seed {}) is not run {} of the sweep",
                       r.index, r.scenario, r.controller, r.seed, r.index));
     }
     by_point[run.grid_point].push_back(r);
-    RunRecord& p = pooled.emplace_back(r);
-    p.seed = run.grid_point * seeds + s->second + 1;
   }
 
   SweepSummary out;
@@ -358,10 +354,12 @@ SweepSummary SummarizeSweep(const SweepPlan& sweep, const std::vector<RunRecord>
     out.points.push_back(SummarizeExperiment(frame, by_point[p]));
     by_point[p] = {};
   }
-  ExperimentPlan pooled_frame = frame;
-  pooled_frame.seeds.clear();
-  for (std::size_t i = 0; i < points * seeds; ++i) pooled_frame.seeds.push_back(i + 1);
-  out.pooled = SummarizeExperiment(pooled_frame, pooled);
+  SamplePairing by_point_and_seed;
+  by_point_and_seed.samples = points * seeds;
+  by_point_and_seed.slot = [&](const RunRecord& r) -> std::optional<std::size_t> {
+    return plan.runs[r.index].grid_point * seeds + seed_pos.at(r.seed);
+  };
+  out.pooled = SummarizeExperiment(frame, records, by_point_and_seed);
   return out;
 }
 

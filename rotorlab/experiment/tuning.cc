@@ -517,14 +517,7 @@ std::vector<CandidateRuns> RunCandidates(const TuningSetup& setup,
     }
     for (std::size_t s = 0; s < setup.scenarios.size(); ++s) {
       for (const std::uint64_t seed : seeds) {
-        RunSpec run;
-        run.index = plan.runs.size();
-        run.scenario = setup.scenarios[s];
-        run.controller = setup.controller;
-        run.seed = seed;
-        run.params = resolved.scenarios[s];
-        run.params.seed = seed;
-        plan.runs.push_back(std::move(run));
+        AddRun(plan, setup.scenarios[s], setup.controller, resolved.scenarios[s], seed);
         owner.push_back(c);
       }
     }
@@ -618,13 +611,9 @@ std::span<const std::string_view> HoldoutKeyMetrics() {
   return kKeyMetrics;
 }
 
-// ---- output text ----
+// ---- the holdout table ----
 
 namespace {
-
-std::string Field(std::optional<double> v) {
-  return v ? RoundTrip(*v) : std::string();
-}
 
 // Mean of a metric over the runs that did not diverge; nullopt when undefined in any of them.
 std::optional<double> MeanMetric(const CandidateRuns& runs, std::string_view metric) {
@@ -639,16 +628,12 @@ std::optional<double> MeanMetric(const CandidateRuns& runs, std::string_view met
   return Summarize(values)->mean;
 }
 
+}  // namespace
+
 std::optional<double> ChangePct(std::optional<double> before, std::optional<double> after) {
   if (!before || !after || *before == 0.0) return std::nullopt;
   return 100.0 * (*after - *before) / std::abs(*before);
 }
-
-struct HoldoutRow {
-  std::string quantity;
-  std::optional<double> before;
-  std::optional<double> after;
-};
 
 std::vector<HoldoutRow> HoldoutRows(const Objective& objective, const HoldoutComparison& c) {
   std::vector<HoldoutRow> rows;
@@ -673,99 +658,6 @@ std::vector<HoldoutRow> HoldoutRows(const Objective& objective, const HoldoutCom
                     c.after.seed_objective[i]});
   }
   return rows;
-}
-
-std::string Short(std::optional<double> v) {
-  return v ? fmt::format("{:.4g}", *v) : "–";
-}
-
-std::string JoinSeeds(std::span<const std::uint64_t> seeds) {
-  return fmt::format("{}", fmt::join(seeds, ", "));
-}
-
-}  // namespace
-
-std::string FormatHistoryCsv(std::span<const TuningParam> params, const Objective& objective,
-                             const std::vector<TuningEvaluation>& history) {
-  // fmt::format_to rather than `"," + text`: GCC 12 warns (-Wrestrict) on the latter.
-  std::string out = "evaluation,iteration";
-  auto it = std::back_inserter(out);
-  for (const TuningParam& p : params) fmt::format_to(it, ",{}", p.key);
-  out += ",objective,best_so_far,failed,failure,diverged_runs";
-  for (const ObjectiveTerm& t : objective.terms()) fmt::format_to(it, ",{}", t.Label());
-  out += '\n';
-  for (const TuningEvaluation& e : history) {
-    fmt::format_to(it, "{},{}", e.index + 1, e.iteration);
-    for (const double v : e.x) fmt::format_to(it, ",{}", v);
-    fmt::format_to(it, ",{},{},{},{},{}", e.score.objective, e.best_so_far, e.score.failed ? 1 : 0,
-                   e.score.failure, e.score.diverged);
-    for (std::size_t t = 0; t < objective.terms().size(); ++t) {
-      if (e.score.failed) {
-        out += ',';
-      } else {
-        fmt::format_to(it, ",{}", e.score.terms[t]);
-      }
-    }
-    out += '\n';
-  }
-  return out;
-}
-
-std::string FormatHoldoutCsv(const Objective& objective, const HoldoutComparison& comparison) {
-  std::string out = "quantity,before,after,change_pct\n";
-  for (const HoldoutRow& row : HoldoutRows(objective, comparison)) {
-    out += fmt::format("{},{},{},{}\n", row.quantity, Field(row.before), Field(row.after),
-                       Field(ChangePct(row.before, row.after)));
-  }
-  return out;
-}
-
-std::string FormatHoldoutMarkdown(const Objective& objective, const HoldoutComparison& comparison,
-                                  const HoldoutReportInfo& info) {
-  const CandidateScore& b = comparison.before.score;
-  const CandidateScore& a = comparison.after.score;
-  std::string out = fmt::format("# Tuning result: {}\n\n", info.controller);
-  out += fmt::format(
-      "Tuned with `{}` (optimizer seed {}, {} evaluations) on seeds {}; compared below on the "
-      "held-out seeds {}, which the tuning never saw.\n\n",
-      info.method, info.optimizer_seed, info.evaluations, JoinSeeds(info.tuning_seeds),
-      JoinSeeds(comparison.seeds));
-  out += fmt::format("Objective `{}` on the held-out seeds: **{} before, {} after",
-                     objective.text(), b.failed ? "failed" : Short(b.objective),
-                     a.failed ? "failed" : Short(a.objective));
-  if (!a.failed && !b.failed) {
-    const std::optional<double> change = ChangePct(b.objective, a.objective);
-    if (change) out += fmt::format(" ({:+.1f} %)", *change);
-  }
-  out += "**.";
-  std::size_t better = 0, compared = 0;
-  for (std::size_t i = 0; i < comparison.seeds.size(); ++i) {
-    const auto& bs = comparison.before.seed_objective[i];
-    const auto& as = comparison.after.seed_objective[i];
-    if (!as) continue;
-    ++compared;
-    better += (!bs || *as < *bs) ? 1 : 0;
-  }
-  out += fmt::format(" The tuned gains are better on {} of the {} held-out seeds{}.\n\n", better,
-                     comparison.seeds.size(),
-                     compared < comparison.seeds.size() ? " (the others failed after tuning)" : "");
-
-  out += "## Tuned values\n\n| override |\n|---|\n";
-  for (const std::string& o : info.tuned_overrides) out += fmt::format("| `{}` |\n", o);
-  out += "\n## Before and after on the held-out seeds\n\n";
-  out += "| quantity | before | after | change |\n|---|---:|---:|---:|\n";
-  for (const HoldoutRow& row : HoldoutRows(objective, comparison)) {
-    const std::optional<double> change = ChangePct(row.before, row.after);
-    out += fmt::format("| {} | {} | {} | {} |\n", row.quantity, Short(row.before), Short(row.after),
-                       change ? fmt::format("{:+.1f} %", *change) : "–");
-  }
-  out += fmt::format(
-      "\nA failed candidate scores {:g} × (1 + the fraction of failed runs); `failed` and "
-      "`diverged_runs` say whether that happened. Files: history.csv (every evaluation), "
-      "holdout.csv (this table), tuned.yaml (the controller), experiment.yaml (this comparison "
-      "for `rotorlab run`). Format: docs/tuning.md.\n",
-      kFailurePenalty);
-  return out;
 }
 
 }  // namespace rotorlab

@@ -228,30 +228,20 @@ HoldoutComparison CompareOnHoldout(const TuningSetup& setup, const Objective& ob
 // The metrics holdout.csv reports besides the objective's own terms: means over the runs.
 std::span<const std::string_view> HoldoutKeyMetrics();
 
-// ---- output text (the CLI writes it atomically) ----
+// ---- the holdout table (io/tuning_writer.h formats it) ----
 
-// history.csv: evaluation,iteration,<param keys>,objective,best_so_far,failed,failure,
-// diverged_runs,<term labels>; evaluation is 1-based; numbers in shortest round-trip form; a
-// failed candidate's term fields are empty.
-std::string FormatHistoryCsv(std::span<const TuningParam> params, const Objective& objective,
-                             const std::vector<TuningEvaluation>& history);
-
-// holdout.csv: quantity,before,after,change_pct; rows: objective, failed, diverged_runs, each
-// term of the objective, mean(M) of each HoldoutKeyMetrics() metric not already a term, then
-// objective[seed=N] per held-out seed. An undefined value is an empty field.
-std::string FormatHoldoutCsv(const Objective& objective, const HoldoutComparison& comparison);
-
-struct HoldoutReportInfo {
-  std::string controller;  // label
-  std::string method;
-  std::uint64_t optimizer_seed = 0;
-  std::size_t evaluations = 0;
-  std::vector<std::uint64_t> tuning_seeds;
-  std::vector<std::string> tuned_overrides;
+// One quantity of holdout.csv / holdout.md: objective, failed, diverged_runs, each term of the
+// objective, mean(M) of each HoldoutKeyMetrics() metric not already a term, then
+// objective[seed=N] per held-out seed. nullopt: undefined (a failed side, a metric undefined in a
+// run).
+struct HoldoutRow {
+  std::string quantity;
+  std::optional<double> before;
+  std::optional<double> after;
 };
+std::vector<HoldoutRow> HoldoutRows(const Objective& objective, const HoldoutComparison& c);
 
-// holdout.md: what was tuned, how, the tuned values, and the holdout.csv table for people.
-std::string FormatHoldoutMarkdown(const Objective& objective, const HoldoutComparison& comparison,
-                                  const HoldoutReportInfo& info);
+// 100 (after - before) / |before|; nullopt when either is undefined or before is 0.
+std::optional<double> ChangePct(std::optional<double> before, std::optional<double> after);
 
 }  // namespace rotorlab

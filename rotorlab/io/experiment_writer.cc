@@ -16,6 +16,7 @@
 #include <string_view>
 
 #include "rotorlab/dynamics/plant.h"
+#include "rotorlab/experiment/requirements.h"
 #include "rotorlab/io/findings_writer.h"
 #include "rotorlab/io/markdown_text.h"
 #include "rotorlab/metrics/run_metrics.h"
@@ -225,75 +226,6 @@ std::string MetricCell(const GroupSummary* g, std::string_view metric) {
   return cell;
 }
 
-// ------------------------------------------------------------------ Table 2 criteria
-
-enum class Rule {
-  kNoFailure,             // no diverged run
-  kEveryRunZero,          // metric == 0 in every run where defined
-  kEveryRunBelow,         // metric < limit in every run where defined
-  kEveryRunDefinedBelow,  // defined and < limit in every run
-  kMeanBelow,             // mean over the completed runs < limit
-};
-
-struct Requirement {
-  std::string_view requirement;
-  std::string_view criterion;
-  std::string_view metric;
-  Rule rule;
-  double limit;
-};
-
-// This project's reading of the paper's Table 2 ("required performance"), spec §14–§16.
-constexpr std::array kRequirements = {
-    Requirement{"Stable", "no diverged run", "", Rule::kNoFailure, 0.0},
-    Requirement{"No deviation after the disturbance", "`deviation_count` = 0 in every run",
-                "deviation_count", Rule::kEveryRunZero, 0.0},
-    Requirement{"Returns after a deviation", "`remains_deviated` = 0 in every run",
-                "remains_deviated", Rule::kEveryRunZero, 0.0},
-    Requirement{"Chattering below 1 %", "mean `chattering_tracking_pct` < 1",
-                "chattering_tracking_pct", Rule::kMeanBelow, 1.0},
-    Requirement{"Steady-state error below 0.1 m", "mean `steady_state_error_m` < 0.1",
-                "steady_state_error_m", Rule::kMeanBelow, 0.1},
-    Requirement{"Settling within 10 s",
-                "`settling_time_s` defined and < 10 in every run (n/a when never defined)",
-                "settling_time_s", Rule::kEveryRunDefinedBelow, 10.0},
-    Requirement{"Overshoot below 10 %", "`overshoot_pct` < 10 in every run where defined",
-                "overshoot_pct", Rule::kEveryRunBelow, 10.0},
-    Requirement{"Estimation delay below 0.1 s", "`pe_delay_s` < 0.1 in every run where defined",
-                "pe_delay_s", Rule::kEveryRunBelow, 0.1},
-    Requirement{"Control energy within 10 % of the ideal",
-                "mean `control_energy_excess_tracking_pct` < 10",
-                "control_energy_excess_tracking_pct", Rule::kMeanBelow, 10.0},
-};
-
-std::string_view Decide(const Requirement& req, const GroupSummary* g) {
-  constexpr std::string_view kPass = "PASS";
-  constexpr std::string_view kFail = "FAIL";
-  constexpr std::string_view kNa = "n/a";
-  if (g == nullptr || g->runs == 0) return kNa;
-  if (req.rule == Rule::kNoFailure) return g->failures == 0 ? kPass : kFail;
-  // A diverged run has no valid value (its log is truncated) and cannot meet a requirement on
-  // every run; the means are over the completed runs.
-  const bool every_run = req.rule != Rule::kMeanBelow;
-  if (every_run && g->failures > 0) return kFail;
-  const MetricSummary* ms = LookupMetric(*g, req.metric);
-  if (ms == nullptr || !ms->stats) return kNa;
-  const SampleStats& s = *ms->stats;
-  switch (req.rule) {
-    case Rule::kNoFailure:
-      break;
-    case Rule::kEveryRunZero:
-      return s.max <= 0.0 ? kPass : kFail;
-    case Rule::kEveryRunBelow:
-      return s.max < req.limit ? kPass : kFail;
-    case Rule::kEveryRunDefinedBelow:
-      return ms->undefined == 0 && s.max < req.limit ? kPass : kFail;
-    case Rule::kMeanBelow:
-      return s.mean < req.limit ? kPass : kFail;
-  }
-  return kNa;
-}
-
 // ------------------------------------------------------------------ Markdown sections
 
 void WriteHeader(std::string& out, const ExperimentPlan& plan, const ExperimentSummary& summary) {
@@ -412,10 +344,11 @@ void WriteTable2(std::string& out, const ExperimentSummary& summary, const Exper
   }
   Line(out, header);
   Line(out, rule);
-  for (const Requirement& req : kRequirements) {
+  for (const Requirement& req : Table2Requirements()) {
     std::string row = fmt::format("| {} | {} |", req.requirement, req.criterion);
     for (const std::string& controller : study.controllers) {
-      row += fmt::format(" {} |", Decide(req, LookupGroup(summary, scenario, controller)));
+      row +=
+          fmt::format(" {} |", VerdictText(Judge(req, LookupGroup(summary, scenario, controller))));
     }
     Line(out, row);
   }
@@ -670,7 +603,7 @@ std::filesystem::path RunDirectory(const std::filesystem::path& out, const RunSp
   };
   std::filesystem::path dir = out / "runs";
   if (sweep) dir /= fmt::format("grid-{}", run.grid_point);
-  return dir / safe(run.scenario) / safe(run.controller) / fmt::format("seed-{}", run.seed);
+  return dir / safe(run.scenario) / safe(run.controller) / fmt::format("seed-{}", run.seed());
 }
 
 std::string FormatMetricsCsv(const std::vector<RunRecord>& records) {
@@ -1215,14 +1148,10 @@ SweepPlan SweepPlanFromJson(const json& in) {
     }
     for (std::size_t g = 0; g < plan.groups.size(); ++g) {
       for (const std::uint64_t seed : plan.seeds) {
-        RunSpec& run = plan.runs.emplace_back();
-        run.index = plan.runs.size() - 1;
-        run.scenario = plan.groups[g].scenario;
-        run.controller = plan.groups[g].controller;
-        run.seed = seed;
-        run.grid_point = p;
-        run.params.seed = seed;
-        run.params.paper_mode = paper[g];
+        ScenarioParams params;
+        params.paper_mode = paper[g];
+        AddRun(plan, plan.groups[g].scenario, plan.groups[g].controller, std::move(params), seed,
+               p);
       }
     }
   }

@@ -92,7 +92,7 @@ TEST(ExperimentReader, MinimalExperimentIsOneStudyOneRun) {
   EXPECT_EQ(plan.groups[0].controller, "smc");
   ASSERT_EQ(plan.runs.size(), 1u);
   EXPECT_EQ(plan.runs[0].index, 0u);
-  EXPECT_EQ(plan.runs[0].seed, 1u);
+  EXPECT_EQ(plan.runs[0].seed(), 1u);
   EXPECT_EQ(plan.runs[0].params.name, "s1-paper");
   EXPECT_EQ(ControllerName(plan.runs[0].params.controller), "smc");
 }
@@ -120,7 +120,7 @@ TEST(ExperimentReader, RunsAreGroupMajorThenSeedInFileOrder) {
     EXPECT_EQ(run.index, i);
     EXPECT_EQ(run.scenario, expected[i / 3].first) << i;
     EXPECT_EQ(run.controller, expected[i / 3].second) << i;
-    EXPECT_EQ(run.seed, plan.seeds[i % 3]) << i;
+    EXPECT_EQ(run.seed(), plan.seeds[i % 3]) << i;
     EXPECT_EQ(run.params.seed, run.seed) << i;
     EXPECT_EQ(std::string(ControllerName(run.params.controller)), run.controller) << i;
   }
@@ -696,7 +696,7 @@ TEST(ReproduceExperiment, LoadsWithTheStudiesOfTheSpec) {
   ASSERT_EQ(plan.runs.size(), plan.groups.size() * 10);
 
   for (const RunSpec& run : plan.runs) {
-    SCOPED_TRACE(fmt::format("{} x {} seed {}", run.scenario, run.controller, run.seed));
+    SCOPED_TRACE(fmt::format("{} x {} seed {}", run.scenario, run.controller, run.seed()));
     EXPECT_TRUE(run.params.Validate().empty());
     EXPECT_EQ(run.params.seed, run.seed);
     EXPECT_EQ(run.params.name, run.scenario);  // every study uses built-ins under their own name

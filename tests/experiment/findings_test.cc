@@ -47,12 +47,9 @@ struct Fixture {
       study.groups.push_back(plan.groups.size());
       plan.groups.push_back({"s", c});
       for (std::size_t s = 1; s <= seeds; ++s) {
-        RunSpec run;
-        run.scenario = "s";
-        run.controller = c;
-        run.seed = s;
-        if (step) run.params.trajectory = HoverParams{};
-        plan.runs.push_back(run);
+        ScenarioParams params;
+        if (step) params.trajectory = HoverParams{};
+        AddRun(plan, "s", c, params, s);
       }
     }
     plan.studies = {study};

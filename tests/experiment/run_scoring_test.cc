@@ -142,7 +142,7 @@ TEST(PairedSeeding, SameSeedSameDisturbanceAndNoiseWhateverTheController) {
   base.rates.log_hz = 100.0;
   base.disturbances = {PaperRandomParams{}};
   base.seed = 7;
-  RunSpec a{0, "paired", "smc", 7, base}, b{1, "paired", "dlsdf", 7, base};
+  RunSpec a{0, "paired", "smc", base}, b{1, "paired", "dlsdf", base};  // base.seed = 7
   a.params.controller = SmcDefaults();
   b.params.controller = DlsdfDefaults();
   SimLog log_a, log_b;
@@ -215,9 +215,7 @@ ExperimentPlan HookPlan() {
   for (const char* label : {"pd", "throwing"}) {
     plan.groups.push_back({"s", label});
     for (std::uint64_t seed : plan.seeds) {
-      RunSpec run{plan.runs.size(), "s", label, seed, base};
-      run.params.seed = seed;
-      plan.runs.push_back(run);
+      AddRun(plan, "s", label, base, seed);
     }
   }
   return plan;

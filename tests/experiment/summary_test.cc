@@ -73,13 +73,8 @@ ExperimentPlan MakePlan() {
   plan.studies = {study};
   for (const RunGroup& g : plan.groups) {
     for (const std::uint64_t seed : plan.seeds) {
-      RunSpec run;
-      run.index = plan.runs.size();
-      run.scenario = g.scenario;
-      run.controller = g.controller;
-      run.seed = seed;
-      run.params.seed = seed;
-      plan.runs.push_back(run);
+      ScenarioParams params;
+      AddRun(plan, g.scenario, g.controller, params, seed);
     }
   }
   return plan;

@@ -39,14 +39,9 @@ ExperimentPlan MakePlan(const std::string& hash, bool paper_mode) {
   plan.config_hash = hash;
   for (const RunGroup& g : plan.groups) {
     for (const std::uint64_t seed : plan.seeds) {
-      RunSpec run;
-      run.index = plan.runs.size();
-      run.scenario = g.scenario;
-      run.controller = g.controller;
-      run.seed = seed;
-      run.params.seed = seed;
-      run.params.paper_mode = paper_mode && g.controller == "smc";
-      plan.runs.push_back(run);
+      ScenarioParams params;
+      params.paper_mode = paper_mode && g.controller == "smc";
+      AddRun(plan, g.scenario, g.controller, params, seed);
     }
   }
   return plan;
@@ -64,7 +59,7 @@ RunRecord MakeRecord(const SweepPlan& s, std::size_t index) {
   r.index = index;
   r.scenario = run.scenario;
   r.controller = run.controller;
-  r.seed = run.seed;
+  r.seed = run.seed();
   r.exit = SimExit::kCompleted;
   r.end_time_s = 10.0;
   std::size_t row = 0;

@@ -145,14 +145,9 @@ ExperimentPlan MakePlan(const std::string& hash, const std::vector<std::uint64_t
   plan.config_hash = hash;
   for (const RunGroup& g : plan.groups) {
     for (const std::uint64_t seed : plan.seeds) {
-      RunSpec run;
-      run.index = plan.runs.size();
-      run.scenario = g.scenario;
-      run.controller = g.controller;
-      run.seed = seed;
-      run.params.seed = seed;
-      run.params.paper_mode = paper_mode;
-      plan.runs.push_back(run);
+      ScenarioParams params;
+      params.paper_mode = paper_mode;
+      AddRun(plan, g.scenario, g.controller, params, seed);
     }
   }
   return plan;
@@ -170,7 +165,7 @@ TEST(CombineGridPoints, RunsArePointMajorAndCarryTheirPoint) {
     EXPECT_EQ(run.index, i);
     EXPECT_EQ(run.grid_point, i / 4);
     EXPECT_EQ(run.controller, (i % 4) < 2 ? "smc" : "pid");
-    EXPECT_EQ(run.seed, i % 2 + 1);
+    EXPECT_EQ(run.seed(), i % 2 + 1);
   }
   EXPECT_EQ(s.plan.groups.size(), 2u);
   EXPECT_EQ(s.plan.seeds.size(), 2u);
@@ -285,7 +280,7 @@ RunRecord MakeRecord(const SweepPlan& s, std::size_t index, double ise, bool div
   r.index = index;
   r.scenario = run.scenario;
   r.controller = run.controller;
-  r.seed = run.seed;
+  r.seed = run.seed();
   r.exit = diverged ? SimExit::kDiverged : SimExit::kCompleted;
   for (const MetricInfo& info : MetricTable()) {
     r.metrics.push_back(

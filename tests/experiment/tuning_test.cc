@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "rotorlab/io/tuning_writer.h"
 #include "rotorlab/metrics/run_metrics.h"
 #include "rotorlab/optim/minimizer_registry.h"
 #include "rotorlab/optim/pigeon_inspired.h"
@@ -257,10 +258,10 @@ TEST(Tune, TheSearchIsTheSameOnOneThreadOrThreeAndBeatsItsStart) {
   EXPECT_EQ(c.after.seed_objective.size(), 3u);
   // The resolver's default start x = 0 is the "before"; the tuned x is nearer the hover point.
   EXPECT_LT(c.after.score.objective, c.before.score.objective);
-  const std::string csv = FormatHoldoutCsv(objective, c);
+  const std::string csv = io::FormatHoldoutCsv(objective, c);
   EXPECT_EQ(csv.rfind("quantity,before,after,change_pct\nobjective,", 0), 0u);
   EXPECT_NE(csv.find("\nobjective[seed=5],"), std::string::npos);
-  const std::string history = FormatHistoryCsv(params, objective, a.history);
+  const std::string history = io::FormatHistoryCsv(params, objective, a.history);
   EXPECT_EQ(history.rfind("evaluation,iteration,initial.x,objective,best_so_far,failed,failure,"
                           "diverged_runs,mean(ise_pos)\n1,0,-1,",
                           0),
