@@ -9,9 +9,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -23,7 +25,9 @@
 #include "rotorlab/experiment/summary.h"
 #include "rotorlab/experiment/sweep.h"
 #include "rotorlab/io/experiment_writer.h"
+#include "rotorlab/io/run_record_reader.h"
 #include "rotorlab/io/file_writer.h"
+#include "rotorlab/io/output_folder.h"
 
 namespace rotorlab::cli {
 namespace {
@@ -50,6 +54,14 @@ Shard ShardOf(const nlohmann::json& manifest, const std::string& dir) {
   return Shard{number("index"), number("count")};
 }
 
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw BadInput(fmt::format("{}: cannot read", path.string()));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 bool SamePath(const fs::path& a, const fs::path& b) {
   std::error_code ec;
   return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
@@ -63,6 +75,7 @@ int MergeCommand(const MergeOptions& opt) {
   try {
     nlohmann::json plan_json;
     nlohmann::json shard_plugins;
+    std::vector<nlohmann::json> manifests;  // per shard, as `shards`
     for (const std::string& dir : opt.dirs) {
       const fs::path manifest_path = fs::path(dir) / "manifest.json";
       if (!fs::exists(manifest_path)) {
@@ -85,6 +98,7 @@ int MergeCommand(const MergeOptions& opt) {
                         dir, shard.index, shard.count, status, shard.index, shard.count));
       }
       shards.push_back(ShardInfo{dir, m.value("config_hash", ""), shard});
+      manifests.push_back(m);
       // Shards made with different builds of a plugin do not merge: their numbers came from
       // different code under the same configuration.
       nlohmann::json plugins = nlohmann::json::array();
@@ -112,8 +126,14 @@ int MergeCommand(const MergeOptions& opt) {
     } catch (const std::invalid_argument& e) {
       throw BadInput(e.what());
     }
-    for (const ShardInfo& s : shards) {
-      const nlohmann::json p = io::ReadJsonFile(fs::path(s.dir) / "plan.json");
+    for (std::size_t i = 0; i < shards.size(); ++i) {
+      const ShardInfo& s = shards[i];
+      // plan.json as the shard's manifest records it (io/run_record_reader.h).
+      const fs::path plan_path = fs::path(s.dir) / "plan.json";
+      const std::string plan_text = ReadText(plan_path);
+      const std::string problem = io::CheckRecordedFile(manifests[i], "plan.json", plan_text);
+      if (!problem.empty()) throw BadInput(fmt::format("{}: {}", plan_path.string(), problem));
+      const nlohmann::json p = io::ReadJsonFile(plan_path);
       if (plan_json.is_null()) {
         plan_json = p;
       } else if (p != plan_json) {
@@ -144,12 +164,14 @@ int MergeCommand(const MergeOptions& opt) {
                           s.dir, s.shard.index, s.shard.count, run.index, result.string(),
                           s.shard.index, s.shard.count));
         }
-        RunRecord record;
-        try {
-          record = io::RunRecordFromJson(io::ReadJsonFile(result));
-        } catch (const std::exception& e) {
-          throw BadInput(fmt::format("{}: {}", result.string(), e.what()));
+        // Checked before it is trusted: checksum, config hash, content (run_record_reader.h).
+        io::CheckedRunResult checked = io::ReadRunResult(result, s.config_hash);
+        if (!checked.record) {
+          throw BadInput(fmt::format(
+              "{}: {}; run it again with rotorlab sweep ... --shard {}/{} --resume", result.string(),
+              checked.problem, s.shard.index, s.shard.count));
         }
+        RunRecord record = std::move(*checked.record);
         if (record.index != run.index || record.scenario != run.scenario ||
             record.controller != run.controller || record.seed != run.seed) {
           throw BadInput(fmt::format("{}: belongs to another run (index {}), not to run {}",
@@ -158,34 +180,44 @@ int MergeCommand(const MergeOptions& opt) {
         records.push_back(std::move(record));
       }
     }
-    if (fs::exists(out / "manifest.json") && !opt.overwrite) {
-      throw BadInput(
-          fmt::format("{}: already holds an experiment (manifest.json); use "
-                      "--overwrite to replace it, or another --out",
-                      out.string()));
-    }
   } catch (const std::exception& e) {
     fmt::print(stderr, "rotorlab merge: {}\n", e.what());
     return kExitBadInput;
   }
 
+  // The output folder, locked from here to the end (io/output_folder.h): never a shard folder, one
+  // inside a shard or holding one, never a folder rotorlab did not make.
+  std::unique_ptr<io::OutputFolder> folder;
+  try {
+    io::FolderRequest request;
+    request.kind = "merge";
+    request.config_hash = sweep->plan.config_hash;
+    request.overwrite = opt.overwrite;
+    for (const std::string& dir : opt.dirs) request.inputs.emplace_back(dir);
+    folder = io::OutputFolder::Open(out, request);
+  } catch (const io::FolderRefused& e) {
+    fmt::print(stderr, "rotorlab merge: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "rotorlab merge: {}\n", e.what());
+    return kExitFailure;
+  }
+
   try {
     const std::string started = UtcNow();
-    if (opt.overwrite) {
-      fs::remove_all(out / "runs");
-      for (const char* f :
-           {"manifest.json", "metrics.csv", "summary.json", "summary.md", "plan.json"}) {
-        fs::remove(out / f);
-      }
-    }
     std::sort(records.begin(), records.end(),
               [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
     const SweepSummary summary = SummarizeSweep(*sweep, records);
-    fs::create_directories(out);
-    io::WriteJsonAtomic(out / "plan.json", io::SweepPlanToJson(*sweep));
-    io::WriteFileAtomic(out / "metrics.csv", io::FormatSweepMetricsCsv(*sweep, records));
-    io::WriteJsonAtomic(out / "summary.json", io::SweepSummaryToJson(*sweep, summary));
-    io::WriteFileAtomic(out / "summary.md", io::FormatSweepSummaryMarkdown(*sweep, summary));
+    const std::string plan_text = io::FormatJson(io::SweepPlanToJson(*sweep));
+    const std::string metrics = io::FormatSweepMetricsCsv(*sweep, records);
+    const std::string summary_text = io::FormatJson(io::SweepSummaryToJson(*sweep, summary));
+    const std::string markdown = io::FormatSweepSummaryMarkdown(*sweep, summary);
+    io::WriteFileAtomic(out / "plan.json", plan_text);
+    io::WriteFileAtomic(out / "metrics.csv", metrics);
+    io::WriteFileAtomic(out / "summary.json", summary_text);
+    io::WriteFileAtomic(out / "summary.md", markdown);
+    nlohmann::json files = io::ResultFilesJson(metrics, summary_text, markdown);
+    files["plan.json"] = {{"checksum", io::ContentChecksum(plan_text)}};
 
     const ExperimentPlan& plan = sweep->plan;
     nlohmann::json studies = nlohmann::json::array();
@@ -212,7 +244,8 @@ int MergeCommand(const MergeOptions& opt) {
                         {"runs_done", records.size()},
                         {"started_utc", started},
                         {"ended_utc", UtcNow()},
-                        {"status", "complete"}};
+                        {"status", "complete"},
+                        {"files", files}};
     m.update(BuildAndMachineJson());
     io::WriteJsonAtomic(out / "manifest.json", m);
   } catch (const std::exception& e) {

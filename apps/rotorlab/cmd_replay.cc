@@ -3,6 +3,7 @@
 // writes DIR/log.csv, DIR/summary.json and DIR/scenario.yaml as `simulate` does.
 #include <fmt/format.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,19 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
       return;
     }
 
+    // The folder first, so that a refused one costs no simulation (io/output_folder.h).
+    std::unique_ptr<io::OutputFolder> folder;
+    try {
+      folder = io::OpenRunFolder(opt->out_dir, {opt->scenario, opt->commands});
+    } catch (const io::FolderRefused& e) {
+      fmt::print(stderr, "rotorlab replay: {}\n", e.what());
+      exit_code = kExitBadInput;
+      return;
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "rotorlab replay: {}\n", e.what());
+      exit_code = kExitFailure;
+      return;
+    }
     SimLog log;
     const SimResult result = Replay(scenario, commands, log);
     try {

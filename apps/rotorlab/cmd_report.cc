@@ -9,7 +9,7 @@
 #include <string>
 
 #include "commands.h"
-#include "rotorlab/io/file_writer.h"
+#include "rotorlab/io/output_folder.h"
 #include "rotorlab/report/gnuplot.h"
 #include "rotorlab/report/report.h"
 #include "rotorlab/report/results.h"
@@ -46,13 +46,13 @@ int WriteExperimentReport(const std::string& dir, int jobs, const std::string& g
       viewer = report::FormatViewerPage(dir, {}, &vs);
       view = vs;
       options.viewer = "view.html";
+      options.also_write.emplace_back("view.html", viewer);
     } catch (const report::ReportInputError&) {
       viewer.clear();
     } catch (const report::ToolError& e) {
       fmt::print(stderr, "rotorlab report: no 3-D viewer: {}\n", e.what());
     }
     const report::ReportSummary s = report::WriteReport(dir, options);
-    if (view) io::WriteFileAtomic(std::filesystem::path(dir) / "view.html", viewer);
     for (const std::string& w : s.warnings) fmt::print(stderr, "rotorlab report: gnuplot: {}\n", w);
     if (!quiet) {
       fmt::print("report: {} figures, {} tables, {} pages{} -> {}\n", s.figures, s.tables,
@@ -60,6 +60,9 @@ int WriteExperimentReport(const std::string& dir, int jobs, const std::string& g
     }
     return kExitOk;
   } catch (const report::ReportInputError& e) {
+    fmt::print(stderr, "rotorlab report: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const io::FolderRefused& e) {
     fmt::print(stderr, "rotorlab report: {}\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {

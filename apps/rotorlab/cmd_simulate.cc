@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,19 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
     } catch (const ConfigError& e) {
       fmt::print(stderr, "{}\n", e.what());
       exit_code = kExitBadInput;
+      return;
+    }
+    // The folder first, so that a refused one costs no simulation (io/output_folder.h).
+    std::unique_ptr<io::OutputFolder> folder;
+    try {
+      folder = io::OpenRunFolder(opt->out_dir, {opt->scenario});
+    } catch (const io::FolderRefused& e) {
+      fmt::print(stderr, "rotorlab simulate: {}\n", e.what());
+      exit_code = kExitBadInput;
+      return;
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "rotorlab simulate: {}\n", e.what());
+      exit_code = kExitFailure;
       return;
     }
     const auto trajectory = MakeTrajectory(scenario.trajectory);

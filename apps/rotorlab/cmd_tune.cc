@@ -48,6 +48,7 @@
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/experiment/tuning.h"
 #include "rotorlab/io/file_writer.h"
+#include "rotorlab/io/output_folder.h"
 #include "rotorlab/optim/minimizer_registry.h"
 
 extern char** environ;
@@ -443,21 +444,11 @@ nlohmann::json ManifestJson(const Problem& p, const TuneOptions& opt, const std:
   return manifest;
 }
 
-constexpr const char* kOutputFiles[] = {
-    "manifest.json",   "history.csv", "convergence.png", "convergence.svg", "convergence.gp",
-    "convergence.log", "tuned.yaml",  "experiment.yaml", "holdout.csv",     "holdout.md"};
-
 int TuneCommand(const TuneOptions& opt) {
   Problem p;
   const fs::path out(opt.out_dir);
   try {
     p = ReadProblem(opt);
-    if (fs::exists(out / "manifest.json") && !opt.overwrite) {
-      throw BadInput(
-          fmt::format("{}: already holds results (manifest.json); use --overwrite to "
-                      "replace them, or another --out",
-                      out.string()));
-    }
   } catch (const ConfigError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return kExitBadInput;
@@ -466,14 +457,27 @@ int TuneCommand(const TuneOptions& opt) {
     return kExitBadInput;
   }
 
+  // The output folder, locked to the end (io/output_folder.h): never one rotorlab did not make
+  // (a folder holding the user's experiment.yaml and scenarios/), never the experiment file's.
+  std::unique_ptr<io::OutputFolder> folder;
+  try {
+    io::FolderRequest request;
+    request.kind = "tune";
+    request.config_hash = p.definition.plan.config_hash;
+    request.overwrite = opt.overwrite;
+    if (fs::exists(opt.experiment)) request.inputs.emplace_back(opt.experiment);
+    folder = io::OutputFolder::Open(out, request);
+  } catch (const io::FolderRefused& e) {
+    fmt::print(stderr, "rotorlab tune: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "rotorlab tune: {}\n", e.what());
+    return kExitFailure;
+  }
+
   const int jobs = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::thread::hardware_concurrency());
   const std::string started = UtcNow();
   try {
-    if (opt.overwrite) {
-      for (const char* f : kOutputFiles) fs::remove(out / f);
-      fs::remove_all(out / "scenarios");
-    }
-    fs::create_directories(out);
     io::WriteJsonAtomic(out / "manifest.json", ManifestJson(p, opt, started, "running", jobs));
   } catch (const std::exception& e) {
     fmt::print(stderr, "rotorlab tune: {}\n", e.what());
@@ -549,6 +553,9 @@ int TuneCommand(const TuneOptions& opt) {
     info.tuned_overrides = result.best_overrides;
     io::WriteFileAtomic(out / "holdout.md", FormatHoldoutMarkdown(p.objective, holdout, info));
     PlotConvergence(out, p, opt, result);
+    for (const char* f : {"convergence.png", "convergence.svg", "convergence.log"}) {
+      if (fs::exists(out / f)) folder->NoteWritten(out / f);  // gnuplot wrote them
+    }
 
     nlohmann::json m = ManifestJson(p, opt, started, "complete", jobs);
     m["evaluations"] = result.search.evaluations;

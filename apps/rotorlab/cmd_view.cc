@@ -6,6 +6,7 @@
 #include <string>
 
 #include "commands.h"
+#include "rotorlab/io/output_folder.h"
 #include "rotorlab/report/gnuplot.h"
 #include "rotorlab/report/results.h"
 #include "rotorlab/report/viewer.h"
@@ -41,6 +42,9 @@ void RegisterView(CLI::App& app, int& exit_code) {
       }
       exit_code = kExitOk;
     } catch (const report::ReportInputError& e) {
+      fmt::print(stderr, "rotorlab view: {}\n", e.what());
+      exit_code = kExitBadInput;
+    } catch (const io::FolderRefused& e) {
       fmt::print(stderr, "rotorlab view: {}\n", e.what());
       exit_code = kExitBadInput;
     } catch (const std::exception& e) {

@@ -22,7 +22,9 @@
 #include "rotorlab/experiment/timing.h"
 #include "rotorlab/io/csv_writer.h"
 #include "rotorlab/io/experiment_writer.h"
+#include "rotorlab/io/run_record_reader.h"
 #include "rotorlab/io/file_writer.h"
+#include "rotorlab/io/output_folder.h"
 #include "rotorlab/io/trace_writer.h"
 #include "rotorlab/plugin/plugin_loader.h"
 #include "rotorlab_version.h"
@@ -73,6 +75,8 @@ class Session {
   nlohmann::json Manifest(const std::string& status) const;
   void OnRunDone(const RunRecord& record, const SimLog* log);
   void WriteResults();
+  void WriteResultFiles(const std::string& metrics, const nlohmann::json& summary,
+                        const std::string& markdown);
   void RunTimingPass(ExperimentSummary& summary) const;
   int Collective(int code) const { return mpi_ != nullptr ? mpi_->BroadcastInt(code) : code; }
 
@@ -91,6 +95,8 @@ class Session {
   std::vector<bool> resumed_;
   std::string started_;
   std::unique_ptr<ExperimentProgress> progress_;
+  std::unique_ptr<io::OutputFolder> folder_;  // the lock and the journal, for the whole command
+  nlohmann::json files_ = nlohmann::json::object();  // the manifest's "files" (ResultFilesJson)
 };
 
 nlohmann::json Session::Manifest(const std::string& status) const {
@@ -108,6 +114,7 @@ nlohmann::json Session::Manifest(const std::string& status) const {
                       {"started_utc", started_},
                       {"status", status}};
   m.update(BuildAndMachineJson());
+  if (!files_.empty()) m["files"] = files_;
   if (sweep()) {
     nlohmann::json grid = nlohmann::json::array();
     for (const GridAxis& axis : sweep_->grid) {
@@ -140,61 +147,73 @@ int Session::Prepare() {
                         opt_.source, run.scenario, run.controller));
       }
     }
-    if (fs::exists(manifest_path_)) {
-      if (opt_.overwrite) {
-        fs::remove_all(out_ / "runs");
-        fs::remove_all(out_ / "figures");  // no stale report beside new results
-        fs::remove_all(out_ / "tuned");
-        for (const char* f : {"manifest.json", "metrics.csv", "summary.json", "summary.md",
-                              "plan.json", "report.html"}) {
-          fs::remove(out_ / f);
-        }
-      } else if (!opt_.resume) {
+    // The folder: locked for the whole command, refused unless rotorlab made it (io/output_folder.h).
+    io::FolderRequest request;
+    request.kind = "experiment";
+    request.config_hash = plan_.config_hash;
+    request.overwrite = opt_.overwrite;
+    request.resume = opt_.resume;
+    request.resumable = true;
+    if (!opt_.source.starts_with("builtin:")) request.inputs.push_back(opt_.source);
+    try {
+      folder_ = io::OutputFolder::Open(out_, request);
+    } catch (const io::FolderRefused&) {
+      throw;
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "rotorlab {}: {}\n", command, e.what());
+      return kExitFailure;
+    }
+    if (opt_.resume && fs::exists(manifest_path_)) {
+      const nlohmann::json old = io::ReadJsonFile(manifest_path_);
+      const std::string old_hash = old.value("config_hash", "");
+      if (old_hash != plan_.config_hash) {
+        throw BadInput(fmt::format(
+            "{}: --resume: the folder holds experiment '{}' with config hash {}, this one is "
+            "{}; the resolved runs differ (use --overwrite or another --out)",
+            manifest_path_.string(), old.value("experiment", "?"), old_hash, plan_.config_hash));
+      }
+      CheckPluginsMatch(old, manifest_path_.string(), "--resume");
+      const nlohmann::json no_shard(nullptr);
+      const nlohmann::json& old_shard = old.contains("shard") ? old["shard"] : no_shard;
+      const nlohmann::json new_shard = Manifest("")["shard"];
+      if (sweep() && old_shard != new_shard) {
+        const auto name = [](const nlohmann::json& s) {
+          return s.is_object()
+                     ? fmt::format("shard {}/{}", s.value("index", 0), s.value("count", 0))
+                     : std::string("the whole sweep");
+        };
         throw BadInput(
-            fmt::format("{}: already holds an experiment (manifest.json); use --resume "
-                        "to complete it, --overwrite to replace it, or another --out",
-                        out_.string()));
-      } else {
-        const nlohmann::json old = io::ReadJsonFile(manifest_path_);
-        const std::string old_hash = old.value("config_hash", "");
-        if (old_hash != plan_.config_hash) {
-          throw BadInput(fmt::format(
-              "{}: --resume: the folder holds experiment '{}' with config hash {}, this one is "
-              "{}; the resolved runs differ (use --overwrite or another --out)",
-              manifest_path_.string(), old.value("experiment", "?"), old_hash, plan_.config_hash));
-        }
-        CheckPluginsMatch(old, manifest_path_.string(), "--resume");
-        const nlohmann::json no_shard(nullptr);
-        const nlohmann::json& old_shard = old.contains("shard") ? old["shard"] : no_shard;
-        const nlohmann::json new_shard = Manifest("")["shard"];
-        if (sweep() && old_shard != new_shard) {
-          const auto name = [](const nlohmann::json& s) {
-            return s.is_object()
-                       ? fmt::format("shard {}/{}", s.value("index", 0), s.value("count", 0))
-                       : std::string("the whole sweep");
-          };
-          throw BadInput(
-              fmt::format("{}: --resume: the folder holds {} of this sweep, not {} "
-                          "(use another --out)",
-                          manifest_path_.string(), name(old_shard), name(new_shard)));
-        }
+            fmt::format("{}: --resume: the folder holds {} of this sweep, not {} "
+                        "(use another --out)",
+                        manifest_path_.string(), name(old_shard), name(new_shard)));
       }
     }
     if (opt_.resume) {
+      // Every result is checked before it is trusted (io/run_record_reader.h); one that is
+      // truncated, corrupt, edited, from another configuration or another run is run again.
       const Shard shard = shard_.value_or(Shard{});
       for (const RunSpec& run : plan_.runs) {
         if (!InShard(run.index, shard)) continue;
         const fs::path result = Dir(run) / "result.json";
         if (!fs::exists(result)) continue;
         if (opt_.logs && !fs::exists(Dir(run) / "log.csv")) continue;  // rerun for its log
-        RunRecord record = io::RunRecordFromJson(io::ReadJsonFile(result));
-        if (record.index != run.index || record.scenario != run.scenario ||
-            record.controller != run.controller || record.seed != run.seed) {
-          throw BadInput(fmt::format("{}: belongs to another run (index {}), not to run {}",
-                                     result.string(), record.index, run.index));
+        io::CheckedRunResult checked = io::ReadRunResult(result, plan_.config_hash);
+        if (checked.record) {
+          const RunRecord& record = *checked.record;
+          if (record.index != run.index || record.scenario != run.scenario ||
+              record.controller != run.controller || record.seed != run.seed) {
+            checked.problem = fmt::format("belongs to another run (index {}), not to run {}",
+                                          record.index, run.index);
+            checked.record.reset();
+          }
+        }
+        if (!checked.record) {
+          fmt::print(stderr, "rotorlab {}: warning: {}: {}; running it again\n", command,
+                     result.string(), checked.problem);
+          continue;
         }
         resumed_[run.index] = true;
-        done_.push_back(std::move(record));
+        done_.push_back(std::move(*checked.record));
       }
     }
   } catch (const std::exception& e) {
@@ -206,7 +225,11 @@ int Session::Prepare() {
   try {
     fs::create_directories(out_);
     // plan.json before the manifest: a folder with a manifest always has its plan.
-    if (sweep()) io::WriteJsonAtomic(out_ / "plan.json", io::SweepPlanToJson(*sweep_));
+    if (sweep()) {
+      const std::string plan_text = io::FormatJson(io::SweepPlanToJson(*sweep_));
+      io::WriteFileAtomic(out_ / "plan.json", plan_text);
+      files_["plan.json"] = {{"checksum", io::ContentChecksum(plan_text)}};
+    }
     io::WriteJsonAtomic(manifest_path_, Manifest("running"));
   } catch (const std::exception& e) {
     fmt::print(stderr, "rotorlab {}: {}\n", command, e.what());
@@ -221,6 +244,8 @@ int Session::Prepare() {
 void Session::OnRunDone(const RunRecord& record, const SimLog* log) {
   const RunSpec& run = plan_.runs[record.index];
   const fs::path dir = Dir(run);
+  // Another MPI rank wrote this run's log.csv: the journal lists it all the same.
+  if (log == nullptr && opt_.logs && folder_) folder_->NoteWritten(dir / "log.csv");
   if (log != nullptr && opt_.logs) {
     fs::create_directories(dir);
     io::WriteLogCsv(*log, dir / "log.csv");
@@ -232,7 +257,8 @@ void Session::OnRunDone(const RunRecord& record, const SimLog* log) {
   if (!writer_) return;
   fs::create_directories(dir);
   io::WriteFileAtomic(dir / "scenario.yaml", DumpScenarioYaml(run.params));
-  io::WriteJsonAtomic(dir / "result.json", io::RunRecordToJson(record));  // completion mark
+  io::WriteJsonAtomic(dir / "result.json",
+                      io::RunResultJson(record, plan_.config_hash));  // completion mark
   progress_->RunFinished(record.scenario);
 }
 
@@ -242,16 +268,27 @@ void Session::WriteResults() {
   if (!sweep()) {
     ExperimentSummary summary = SummarizeExperiment(plan_, done_);
     RunTimingPass(summary);
-    io::WriteFileAtomic(out_ / "metrics.csv", io::FormatMetricsCsv(done_));
-    io::WriteJsonAtomic(out_ / "summary.json", io::SummaryToJson(plan_, summary));
-    io::WriteFileAtomic(out_ / "summary.md", io::FormatSummaryMarkdown(plan_, summary));
+    WriteResultFiles(io::FormatMetricsCsv(done_), io::SummaryToJson(plan_, summary),
+                     io::FormatSummaryMarkdown(plan_, summary));
   } else if (!shard_) {
     const SweepSummary summary = SummarizeSweep(*sweep_, done_);
-    io::WriteFileAtomic(out_ / "metrics.csv", io::FormatSweepMetricsCsv(*sweep_, done_));
-    io::WriteJsonAtomic(out_ / "summary.json", io::SweepSummaryToJson(*sweep_, summary));
-    io::WriteFileAtomic(out_ / "summary.md", io::FormatSweepSummaryMarkdown(*sweep_, summary));
+    WriteResultFiles(io::FormatSweepMetricsCsv(*sweep_, done_),
+                     io::SweepSummaryToJson(*sweep_, summary),
+                     io::FormatSweepSummaryMarkdown(*sweep_, summary));
   }
   // A shard writes no table: its runs alone would summarise a slice (rotorlab merge combines).
+}
+
+// metrics.csv, summary.json, summary.md, and their row count and checksums for the manifest, which
+// `rotorlab report` and `merge` check before they trust the files.
+void Session::WriteResultFiles(const std::string& metrics, const nlohmann::json& summary,
+                               const std::string& markdown) {
+  const std::string summary_text = io::FormatJson(summary);
+  io::WriteFileAtomic(out_ / "metrics.csv", metrics);
+  io::WriteFileAtomic(out_ / "summary.json", summary_text);
+  io::WriteFileAtomic(out_ / "summary.md", markdown);
+  const nlohmann::json checks = io::ResultFilesJson(metrics, summary_text, markdown);
+  for (const auto& [name, check] : checks.items()) files_[name] = check;
 }
 
 // The Table 6 execution time (experiment/timing.h): every group's controller replayed on its own

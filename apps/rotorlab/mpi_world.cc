@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "rotorlab/io/experiment_writer.h"
+#include "rotorlab/io/run_record_reader.h"
 
 namespace rotorlab::cli {
 namespace {

@@ -40,6 +40,7 @@
 #include "rotorlab/experiment/timing.h"
 #include "rotorlab/io/experiment_writer.h"
 #include "rotorlab/io/file_writer.h"
+#include "rotorlab/io/output_folder.h"
 #include "rotorlab/io/run_output.h"
 #include "rotorlab/io/trace_writer.h"
 #include "rotorlab/plugin/plugin_loader.h"
@@ -414,6 +415,15 @@ py::tuple Simulate(const ScenarioHandle& handle, py::object controller, std::str
     }
     scenario.seed = static_cast<std::uint64_t>(*seed);
   }
+  // The folder first, as `rotorlab simulate` opens it (io/output_folder.h).
+  std::unique_ptr<io::OutputFolder> folder;
+  if (out) {
+    try {
+      folder = io::OpenRunFolder(*out, {handle.source}, "out");
+    } catch (const io::FolderRefused& e) {
+      RaiseConfigError(e.what());
+    }
+  }
   std::unique_ptr<Controller> owned;
   PythonController* python = nullptr;
   if (!controller.is_none()) {
@@ -471,19 +481,19 @@ class ExperimentFolder {
         jobs_(jobs) {
     namespace fs = std::filesystem;
     const fs::path manifest = out_ / "manifest.json";
-    if (fs::exists(manifest)) {
-      if (!overwrite) {
-        RaiseConfigError(fmt::format(
-            "{}: already holds an experiment (manifest.json); pass overwrite=True to replace "
-            "it, or another out",
-            out_.string()));
-      }
-      fs::remove_all(out_ / "runs");
-      fs::remove_all(out_ / "figures");
-      for (const char* f : {"manifest.json", "metrics.csv", "summary.json", "summary.md",
-                            "plan.json", "report.html", "view.html"}) {
-        fs::remove(out_ / f);
-      }
+    // The folder as `rotorlab run --out` opens it (io/output_folder.h): locked until the call
+    // returns, refused unless rotorlab made it; overwrite=True removes only the files it lists.
+    io::FolderRequest request;
+    request.kind = "experiment";
+    request.config_hash = plan.config_hash;
+    request.overwrite = overwrite;
+    request.overwrite_flag = "overwrite=True";
+    request.out_flag = "out";
+    if (fs::exists(source_)) request.inputs.emplace_back(source_);
+    try {
+      folder_ = io::OutputFolder::Open(out_, request);
+    } catch (const io::FolderRefused& e) {
+      RaiseConfigError(e.what());
     }
     started_ = io::UtcNow();
     fs::create_directories(out_);
@@ -501,17 +511,23 @@ class ExperimentFolder {
     std::filesystem::create_directories(dir);
     if (run.seed == plan_.seeds.front()) io::WriteRunTraces(dir, run.params, log);
     io::WriteFileAtomic(dir / "scenario.yaml", DumpScenarioYaml(run.params));
-    io::WriteJsonAtomic(dir / "result.json", io::RunRecordToJson(record));
+    io::WriteJsonAtomic(dir / "result.json", io::RunResultJson(record, plan_.config_hash));
   }
 
   void Finish(const std::vector<RunRecord>& records, const ExperimentSummary* summary,
               const std::string& status) {
+    nlohmann::json files;
     if (summary != nullptr) {
-      io::WriteFileAtomic(out_ / "metrics.csv", io::FormatMetricsCsv(records));
-      io::WriteJsonAtomic(out_ / "summary.json", io::SummaryToJson(plan_, *summary));
-      io::WriteFileAtomic(out_ / "summary.md", io::FormatSummaryMarkdown(plan_, *summary));
+      const std::string metrics = io::FormatMetricsCsv(records);
+      const std::string summary_text = io::FormatJson(io::SummaryToJson(plan_, *summary));
+      const std::string markdown = io::FormatSummaryMarkdown(plan_, *summary);
+      io::WriteFileAtomic(out_ / "metrics.csv", metrics);
+      io::WriteFileAtomic(out_ / "summary.json", summary_text);
+      io::WriteFileAtomic(out_ / "summary.md", markdown);
+      files = io::ResultFilesJson(metrics, summary_text, markdown);
     }
     nlohmann::json m = Manifest(status);
+    if (!files.is_null()) m["files"] = files;
     m["runs_done"] = records.size();
     m["ended_utc"] = io::UtcNow();
     io::WriteJsonAtomic(out_ / "manifest.json", m);
@@ -553,6 +569,7 @@ class ExperimentFolder {
   std::vector<std::string> overrides_;
   int jobs_;
   std::string started_;
+  std::unique_ptr<io::OutputFolder> folder_;  // the lock and the journal
 };
 
 struct Failure {

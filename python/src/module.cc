@@ -17,6 +17,7 @@
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/core/params.h"
 #include "rotorlab/io/file_writer.h"
+#include "rotorlab/io/output_folder.h"
 #include "rotorlab/plugin/plugin_loader.h"
 #include "rotorlab/report/report.h"
 #include "rotorlab/report/results.h"
@@ -267,15 +268,17 @@ PYBIND11_MODULE(_rotorlab, m) {
             try {
               page = report::FormatViewerPage(dir, {}, nullptr);
               options.viewer = "view.html";
+              options.also_write.emplace_back("view.html", page);
             } catch (const std::exception&) {
               page.clear();  // no traced runs (or no three.js): no viewer
               options.viewer.clear();
             }
           }
           const report::ReportSummary s = report::WriteReport(dir, options);
-          if (!page.empty()) io::WriteFileAtomic(std::filesystem::path(dir) / "view.html", page);
           return s.html.string();
         } catch (const report::ReportInputError& e) {
+          RaiseConfigError(fmt::format("rotorlab report: {}", e.what()));
+        } catch (const io::FolderRefused& e) {
           RaiseConfigError(fmt::format("rotorlab report: {}", e.what()));
         }
       },

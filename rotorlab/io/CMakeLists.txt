@@ -2,6 +2,6 @@
 # and the figure traces.
 rotorlab_add_module(io
   SOURCES file_writer.cc csv_writer.cc experiment_writer.cc findings_writer.cc markdown_text.cc
-          run_output.cc trace_writer.cc
+          output_folder.cc run_output.cc run_record_reader.cc trace_writer.cc
   DEPS core experiment config
   PUBLIC_LIBS nlohmann_json::nlohmann_json fmt::fmt)

@@ -6,11 +6,13 @@
 //
 // Reproducibility: metrics.csv and the statistics hold no measured timing, so they are
 // byte-identical whatever the number of worker threads; the timing lives only in the per-run JSON,
-// the timing block of summary.json and the execution-time column of summary.md.
+// the timing block of summary.json and the execution-time column of summary.md. The readers of
+// result.json and plan.json are in run_record_reader.h.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rotorlab/experiment/experiment_plan.h"
@@ -37,11 +39,15 @@ std::filesystem::path RunDirectory(const std::filesystem::path& out, const RunSp
 // (shortest round trip) and metrics as an object name -> number | null.
 nlohmann::json RunRecordToJson(const RunRecord& record);
 
-// The inverse of RunRecordToJson, exact to the bit (−0.0 and subnormals included). Extra top-level
-// keys are ignored, so a caller may add its own (a config hash). Throws std::runtime_error naming
-// the field when one is missing or malformed, and naming the metric when one is unknown or missing
-// (a result written by another version of rotorlab).
-RunRecord RunRecordFromJson(const nlohmann::json& json);
+// result.json: RunRecordToJson plus `config_hash` (the plan's) and `checksum` (RunResultChecksum,
+// run_record_reader.h), which --resume and rotorlab merge check before they trust the file.
+nlohmann::json RunResultJson(const RunRecord& record, const std::string& config_hash);
+
+// manifest.json's "files" for a complete experiment: {"metrics.csv": {rows, checksum},
+// "summary.json": {checksum}, "summary.md": {checksum}} (ContentChecksum, output_folder.h; rows:
+// CsvDataRows), which `rotorlab report` and `merge` check (CheckRecordedFile).
+nlohmann::json ResultFilesJson(std::string_view metrics_csv, std::string_view summary_json,
+                               std::string_view summary_md);
 
 // summary.json: the plan (name, description, seeds, baseline, config hash, studies), the progress
 // (runs planned / done) and, per group in plan order, failures, timing and every metric's
@@ -77,10 +83,5 @@ std::string FormatSweepSummaryMarkdown(const SweepPlan& sweep, const SweepSummar
 // plan.json: what `rotorlab merge` rebuilds a sweep's summaries from without the experiment file
 // (labels, seeds, baseline, groups, studies, grid, point hashes, the groups run in paper mode).
 nlohmann::json SweepPlanToJson(const SweepPlan& sweep);
-
-// The inverse: runs carry index, labels, seed, grid point and paper_mode; their other scenario
-// parameters are defaults (a merge needs no more). Throws std::runtime_error naming the field when
-// the file is malformed or inconsistent (counts that do not multiply out).
-SweepPlan SweepPlanFromJson(const nlohmann::json& json);
 
 }  // namespace rotorlab::io

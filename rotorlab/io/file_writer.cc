@@ -14,6 +14,8 @@
 #include <system_error>
 #include <utility>
 
+#include "rotorlab/io/output_folder.h"
+
 namespace rotorlab::io {
 namespace {
 
@@ -72,6 +74,7 @@ void AtomicFileWriter::Commit() {
     Throw(path_, "cannot rename the temporary file into place", error);
   }
   done_ = true;
+  NoteFileWritten(path_);  // into the journal of the output folder that holds it, if one is open
 }
 
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view content) {

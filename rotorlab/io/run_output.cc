@@ -64,6 +64,21 @@ nlohmann::json RunSummaryJson(const ScenarioParams& s, const SimResult& r, const
   return j;
 }
 
+std::unique_ptr<OutputFolder> OpenRunFolder(const std::filesystem::path& dir,
+                                            const std::vector<std::filesystem::path>& inputs,
+                                            const std::string& out_flag) {
+  FolderRequest request;
+  request.kind = "simulate";
+  request.replace_same_kind = true;
+  request.overwrite_flag.clear();  // none: a run's folder is replaced by the next run
+  request.out_flag = out_flag;
+  for (const std::filesystem::path& p : inputs) {
+    std::error_code ec;
+    if (!p.empty() && std::filesystem::exists(p, ec)) request.inputs.push_back(p);
+  }
+  return OutputFolder::Open(dir, request);
+}
+
 void WriteRunOutputs(const std::filesystem::path& dir, const ScenarioParams& scenario,
                      const SimResult& result, const SimLog& log, const RunOutputInfo& info) {
   std::filesystem::create_directories(dir);

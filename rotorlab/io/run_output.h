@@ -8,11 +8,14 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rotorlab/core/sim_log.h"
+#include "rotorlab/io/output_folder.h"
 #include "rotorlab/sim/scenario.h"
 #include "rotorlab/sim/simulator.h"
 
@@ -33,6 +36,15 @@ struct RunOutputInfo {
 // summary.json's content; `metrics` holds ScoreRun's values (null where undefined).
 nlohmann::json RunSummaryJson(const ScenarioParams& scenario, const SimResult& result,
                               const SimLog& log, const RunOutputInfo& info);
+
+// The folder of one run (simulate, replay, the Python simulate with out=), opened for writing
+// (io/output_folder.h): kind "simulate"; a folder that holds an earlier run of this kind is
+// replaced file by file, anything else not made by rotorlab is refused (FolderRefused), and so is
+// a folder holding one of `inputs` (the scenario file, the command file). Keep it open while the
+// files are written.
+std::unique_ptr<OutputFolder> OpenRunFolder(const std::filesystem::path& dir,
+                                            const std::vector<std::filesystem::path>& inputs,
+                                            const std::string& out_flag = "--out");
 
 // Writes the three files into `dir` (created if missing), each atomically. Throws
 // std::runtime_error naming the file on an I/O failure.

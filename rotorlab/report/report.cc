@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <system_error>
 #include <thread>
 
 #include "rotorlab/io/file_writer.h"
+#include "rotorlab/io/output_folder.h"
 #include "rotorlab/report/figures.h"
 #include "rotorlab/report/gnuplot.h"
 #include "rotorlab/report/html.h"
@@ -33,6 +35,13 @@ std::string ReadText(const fs::path& path) {
 
 ReportSummary WriteReport(const std::filesystem::path& dir, const ReportOptions& options) {
   const Results results = ReadResults(dir);
+  // The experiment's folder, locked while the report writes into it; its journal lists the
+  // report's files too, for a later --overwrite (io/output_folder.h).
+  io::FolderRequest request;
+  request.kind = "report";
+  request.add_to = {"experiment", "merge"};
+  request.out_flag = "folder";
+  const std::unique_ptr<io::OutputFolder> folder = io::OutputFolder::Open(dir, request);
   const std::optional<fs::path> gnuplot = FindProgram(options.gnuplot);
   if (!gnuplot) {
     throw ToolError(fmt::format(
@@ -41,6 +50,7 @@ ReportSummary WriteReport(const std::filesystem::path& dir, const ReportOptions&
         options.gnuplot));
   }
   const FigurePlan plan = PlanFigures(results);
+
 
   // Draw into a folder of our own; it replaces figures/ only once every figure is there.
   const fs::path figures = dir / "figures";
@@ -92,11 +102,15 @@ ReportSummary WriteReport(const std::filesystem::path& dir, const ReportOptions&
     }
     fs::remove_all(figures);
     fs::rename(fresh, figures);
+    for (const auto& entry : fs::recursive_directory_iterator(figures)) {
+      if (entry.is_regular_file()) folder->NoteWritten(entry.path());  // gnuplot drew them
+    }
     summary.html = dir / "report.html";
     for (const ReportPage& p : pages) {
       io::WriteFileAtomic(dir / p.file, p.html);
       summary.pages.push_back(dir / p.file);
     }
+    for (const auto& [name, content] : options.also_write) io::WriteFileAtomic(dir / name, content);
     summary.figures = plan.figures.size();
     summary.notes = plan.notes;
     return summary;

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rotorlab::report {
@@ -23,6 +24,9 @@ struct ReportOptions {
   std::string gnuplot = "gnuplot";  // program name (looked up on PATH) or path
   int jobs = 0;                     // gnuplot processes at once; 0 = hardware threads
   std::string viewer;  // the 3-D viewer page the report links ("view.html"); empty: none
+  // More files written into DIR with the report, under the same lock (the viewer page: name,
+  // content).
+  std::vector<std::pair<std::string, std::string>> also_write;
 };
 
 struct ReportSummary {

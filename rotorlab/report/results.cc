@@ -11,6 +11,7 @@
 
 #include "rotorlab/config/config_error.h"
 #include "rotorlab/config/scenario_reader.h"
+#include "rotorlab/io/run_record_reader.h"
 
 namespace rotorlab::report {
 namespace {
@@ -207,7 +208,8 @@ Results ReadResults(const std::filesystem::path& dir) {
   r.manifest = RequireJson(dir, "manifest.json", "not an experiment's output folder");
   r.summary = RequireJson(dir, "summary.json", kIncomplete);
   r.summary_md = RequireText(dir, "summary.md", kIncomplete);
-  r.metrics = ParseCsv(RequireText(dir, "metrics.csv", kIncomplete), dir / "metrics.csv");
+  const std::string metrics_text = RequireText(dir, "metrics.csv", kIncomplete);
+  r.metrics = ParseCsv(metrics_text, dir / "metrics.csv");
   for (const char* column : {"scenario", "controller", "seed"}) r.metrics.Require(column);
 
   const fs::path summary_path = dir / "summary.json";
@@ -225,6 +227,19 @@ Results ReadResults(const std::filesystem::path& dir) {
   for (const char* key : {"groups", "studies"}) {
     if (!r.summary.contains(key) || !r.summary[key].is_array()) {
       throw bad_summary(fmt::format("'{}' must be an array", key));
+    }
+  }
+
+  // The files as the experiment wrote them: manifest.json records metrics.csv's row count and the
+  // checksums (io/run_record_reader.h); a truncated or edited file is refused, naming it.
+  const std::pair<const char*, std::string> recorded[] = {
+      {"metrics.csv", metrics_text},
+      {"summary.json", RequireText(dir, "summary.json", kIncomplete)},
+      {"summary.md", r.summary_md}};
+  for (const auto& [name, text] : recorded) {
+    const std::string problem = io::CheckRecordedFile(r.manifest, name, text);
+    if (!problem.empty()) {
+      throw ReportInputError(fmt::format("{}: {}", (dir / name).string(), problem));
     }
   }
 

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include "rotorlab/config/config_error.h"
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/io/file_writer.h"
+#include "rotorlab/io/output_folder.h"
 #include "rotorlab/report/figure_rules.h"
 #include "rotorlab/report/figures.h"
 #include "rotorlab/report/gnuplot.h"
@@ -386,6 +388,16 @@ ViewerSummary WriteViewer(const std::filesystem::path& dir, const ViewerOptions&
   ViewerSummary s;
   const std::string html = FormatViewerPage(dir, options, &s);
   s.file = options.out.empty() ? dir / "view.html" : options.out;
+  // Into DIR: the folder of a run or an experiment, locked while the page is written and the page
+  // recorded in its journal (io/output_folder.h). --out FILE elsewhere is a file of the user's.
+  std::unique_ptr<io::OutputFolder> folder;
+  if (options.out.empty()) {
+    io::FolderRequest request;
+    request.kind = "view";
+    request.add_to = {"simulate", "experiment", "merge"};
+    request.out_flag = "--out FILE";
+    folder = io::OutputFolder::Open(dir, request);
+  }
   io::WriteFileAtomic(s.file, html);
   return s;
 }

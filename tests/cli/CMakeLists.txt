@@ -41,3 +41,10 @@ if(TARGET rotorlab_test_plugin)
   add_dependencies(test_cli_plugin rotorlab_test_plugin rotorlab_test_plugin_old_version
                    rotorlab_no_entry)
 endif()
+
+# The output folders rotorlab owns (issue 18): foreign folders, --overwrite, inputs, the lock,
+# checked results for --resume, report and merge, stale temporaries.
+rotorlab_add_test(test_cli_output_folder SOURCES output_folder_cli_test.cc DEPS core
+                  LABELS integration TIMEOUT 240)
+target_compile_definitions(test_cli_output_folder PRIVATE ROTORLAB_CLI="$<TARGET_FILE:rotorlab>")
+add_dependencies(test_cli_output_folder rotorlab)

@@ -27,6 +27,7 @@
 #endif
 
 #include "cli_runner.h"
+#include "rotorlab/core/fnv1a.h"
 #include "figure_data.h"
 
 namespace {
@@ -663,18 +664,36 @@ class ReportCliInput : public rotorlab::cli_test::CliTest {
   // for one figure (the metric bars, from summary.json).
   fs::path MinimalResults(const std::string& name) {
     const fs::path d = dir_ / name;
-    fs::create_directories(d);
-    std::ofstream(d / "manifest.json") << "{\"experiment\": \"m\", \"status\": \"complete\"}\n";
-    std::ofstream(d / "summary.json")
-        << "{\"name\": \"m\", \"seeds\": [1], \"studies\": [{\"name\": \"m\", \"title\": \"M\", "
-           "\"scenarios\": [\"s1-paper\"], \"controllers\": [\"smc\"]}], \"groups\": "
-           "[{\"scenario\": \"s1-paper\", \"controller\": \"smc\", \"metrics\": {\"rmse_pos_m\": "
-           "{\"unit\": \"m\", \"better\": \"lower\", \"n\": 1, \"mean\": 0.5, \"ci95\": "
-           "null}}}]}\n";
-    std::ofstream(d / "summary.md") << "# Experiment `m`\n\n## M\n\n### Scenario `s1-paper`\n";
-    std::ofstream(d / "metrics.csv")
-        << "index,scenario,controller,seed,rmse_pos_m\n0,s1-paper,smc,1,0.5\n";
+    fs::create_directories(d / ".rotorlab");
+    const std::string summary =
+        "{\"name\": \"m\", \"seeds\": [1], \"studies\": [{\"name\": \"m\", \"title\": \"M\", "
+        "\"scenarios\": [\"s1-paper\"], \"controllers\": [\"smc\"]}], \"groups\": "
+        "[{\"scenario\": \"s1-paper\", \"controller\": \"smc\", \"metrics\": {\"rmse_pos_m\": "
+        "{\"unit\": \"m\", \"better\": \"lower\", \"n\": 1, \"mean\": 0.5, \"ci95\": "
+        "null}}}]}\n";
+    const std::string md = "# Experiment `m`\n\n## M\n\n### Scenario `s1-paper`\n";
+    const std::string metrics = "index,scenario,controller,seed,rmse_pos_m\n0,s1-paper,smc,1,0.5\n";
+    std::ofstream(d / "summary.json") << summary;
+    std::ofstream(d / "summary.md") << md;
+    std::ofstream(d / "metrics.csv") << metrics;
+    // As rotorlab marks an experiment's folder (docs/experiment-output.md): the mark, and the
+    // row count and checksums of the result files in the manifest.
+    std::ofstream(d / ".rotorlab" / "mark.json")
+        << "{\"format\": \"rotorlab-folder-1\", \"kind\": \"experiment\", \"config_hash\": \"\"}\n";
+    const nlohmann::json manifest = {
+        {"experiment", "m"},
+        {"status", "complete"},
+        {"files",
+         {{"metrics.csv", {{"rows", 1}, {"checksum", Checksum(metrics)}}},
+          {"summary.json", {{"checksum", Checksum(summary)}}},
+          {"summary.md", {{"checksum", Checksum(md)}}}}}};
+    std::ofstream(d / "manifest.json") << manifest.dump() << "\n";
     return d;
+  }
+  static std::string Checksum(const std::string& text) {
+    rotorlab::Fnv1a64 h;
+    h.Add(text);
+    return h.Hex();
   }
 };
 

@@ -141,9 +141,13 @@ TEST_F(SweepCli, JobsMpiAndMergedShardsGiveTheSameMetricsCsv) {
 // A rank that fails does not leave the others waiting: rank 0 cannot write (runs/ is a file),
 // records the failure and aborts every rank.
 TEST_F(SweepCli, MpiFailureEndsEveryRank) {
-  fs::create_directories(dir_ / "fail");
+  // A folder rotorlab marked as an experiment's (docs/experiment-output.md "Folders rotorlab
+  // owns") in which runs/ is a file of someone else's: --overwrite leaves it, rank 0 cannot write.
+  fs::create_directories(dir_ / "fail" / ".rotorlab");
+  Write("fail/.rotorlab/mark.json",
+        "{\"format\": \"rotorlab-folder-1\", \"kind\": \"experiment\", \"config_hash\": \"\"}\n");
   Write("fail/runs", "not a folder\n");
-  const Result r = MpiSweep("fail", "--jobs 1");
+  const Result r = MpiSweep("fail", "--jobs 1 --overwrite");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.exit_code, 124) << "mpirun hung and was killed by timeout";
   EXPECT_NE(r.err.find("ends every rank"), std::string::npos) << r.err;

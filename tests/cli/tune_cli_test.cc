@@ -143,7 +143,7 @@ TEST_F(TuneCli, TheSameSeedGivesTheSameSearchOnOneThreadOrTwo) {
   // A second run into a folder with results needs --overwrite.
   const Result again = Run(TuneArgs(dir_ / "a", 12));
   EXPECT_EQ(again.exit_code, 2);
-  EXPECT_NE(again.err.find("already holds results"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("already holds a tuning"), std::string::npos) << again.err;
   EXPECT_EQ(Run(TuneArgs(dir_ / "a", 12, "--overwrite")).exit_code, 0);
 }
 

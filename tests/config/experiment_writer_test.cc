@@ -3,6 +3,7 @@
 // JSON keys.
 
 #include "rotorlab/io/experiment_writer.h"
+#include "rotorlab/io/run_record_reader.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>

@@ -15,6 +15,7 @@
 
 #include "rotorlab/experiment/sweep.h"
 #include "rotorlab/io/experiment_writer.h"
+#include "rotorlab/io/run_record_reader.h"
 #include "rotorlab/metrics/run_metrics.h"
 
 namespace rotorlab::io {
