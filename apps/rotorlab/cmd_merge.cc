@@ -25,9 +25,9 @@
 #include "rotorlab/experiment/summary.h"
 #include "rotorlab/experiment/sweep.h"
 #include "rotorlab/io/experiment_writer.h"
-#include "rotorlab/io/run_record_reader.h"
 #include "rotorlab/io/file_writer.h"
 #include "rotorlab/io/output_folder.h"
+#include "rotorlab/io/run_record_reader.h"
 
 namespace rotorlab::cli {
 namespace {
@@ -167,9 +167,9 @@ int MergeCommand(const MergeOptions& opt) {
         // Checked before it is trusted: checksum, config hash, content (run_record_reader.h).
         io::CheckedRunResult checked = io::ReadRunResult(result, s.config_hash);
         if (!checked.record) {
-          throw BadInput(fmt::format(
-              "{}: {}; run it again with rotorlab sweep ... --shard {}/{} --resume", result.string(),
-              checked.problem, s.shard.index, s.shard.count));
+          throw BadInput(
+              fmt::format("{}: {}; run it again with rotorlab sweep ... --shard {}/{} --resume",
+                          result.string(), checked.problem, s.shard.index, s.shard.count));
         }
         RunRecord record = std::move(*checked.record);
         if (record.index != run.index || record.scenario != run.scenario ||

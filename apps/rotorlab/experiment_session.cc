@@ -22,9 +22,9 @@
 #include "rotorlab/experiment/timing.h"
 #include "rotorlab/io/csv_writer.h"
 #include "rotorlab/io/experiment_writer.h"
-#include "rotorlab/io/run_record_reader.h"
 #include "rotorlab/io/file_writer.h"
 #include "rotorlab/io/output_folder.h"
+#include "rotorlab/io/run_record_reader.h"
 #include "rotorlab/io/trace_writer.h"
 #include "rotorlab/plugin/plugin_loader.h"
 #include "rotorlab_version.h"
@@ -147,7 +147,8 @@ int Session::Prepare() {
                         opt_.source, run.scenario, run.controller));
       }
     }
-    // The folder: locked for the whole command, refused unless rotorlab made it (io/output_folder.h).
+    // The folder: locked for the whole command, refused unless rotorlab made it
+    // (io/output_folder.h).
     io::FolderRequest request;
     request.kind = "experiment";
     request.config_hash = plan_.config_hash;

@@ -95,10 +95,9 @@ std::optional<Mark> ReadMark(const fs::path& dir) {
 }
 
 void WriteMark(const fs::path& dir, const FolderRequest& request) {
-  WriteJsonAtomic(dir / kMarkDir / "mark.json",
-                  {{"format", kMarkFormat},
-                   {"kind", request.kind},
-                   {"config_hash", request.config_hash}});
+  WriteJsonAtomic(
+      dir / kMarkDir / "mark.json",
+      {{"format", kMarkFormat}, {"kind", request.kind}, {"config_hash", request.config_hash}});
 }
 
 // The entries of `dir` but the mark's folder, sorted.
@@ -125,7 +124,8 @@ void RefuseForeign(const fs::path& dir, const std::vector<std::string>& entries,
   if (legacy) {
     Refuse(fmt::format(
         "{}: holds manifest.json but no rotorlab mark ({}/mark.json): written by an earlier "
-        "version of rotorlab or by hand, so rotorlab cannot tell its files from others and will not "
+        "version of rotorlab or by hand, so rotorlab cannot tell its files from others and will "
+        "not "
         "write there{}; use another {} (or move the files away)",
         dir.string(), kMarkDir, NotEvenWith(request), request.out_flag));
   }
@@ -376,9 +376,8 @@ std::unique_ptr<OutputFolder> OutputFolder::Open(const fs::path& dir,
     for (std::string& line : ReadJournal(dir)) folder->recorded_.insert(std::move(line));
   }
   const fs::path journal = mark_dir / "files";
-  folder->journal_fd_ =
-      ::open(journal.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | (fresh ? O_TRUNC : 0),
-             0644);
+  folder->journal_fd_ = ::open(
+      journal.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | (fresh ? O_TRUNC : 0), 0644);
   if (folder->journal_fd_ < 0) {
     throw std::runtime_error(
         fmt::format("{}: cannot open: {}", journal.string(), std::strerror(errno)));

@@ -260,8 +260,8 @@ std::string CheckRecordedFile(const json& manifest, const std::string& name,
   const std::string recorded = (*entry)["checksum"].get<std::string>();
   const std::string actual = ContentChecksum(content);
   if (recorded != actual) {
-    return fmt::format(
-        "checksum {}, manifest.json records {}: edited since rotorlab wrote it", actual, recorded);
+    return fmt::format("checksum {}, manifest.json records {}: edited since rotorlab wrote it",
+                       actual, recorded);
   }
   return {};
 }

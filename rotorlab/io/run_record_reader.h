@@ -37,8 +37,9 @@ std::string RunResultChecksum(const nlohmann::json& result_without_checksum);
 // Data rows of a CSV text: its lines after the header (a last line without '\n' counts).
 std::size_t CsvDataRows(std::string_view text);
 
-// Checks the `content` of the folder's file `name` against manifest.json's "files" (ResultFilesJson,
-// or "plan.json": {checksum}): "" when it matches, else the problem in words that follow
+// Checks the `content` of the folder's file `name` against manifest.json's "files"
+// (ResultFilesJson, or "plan.json": {checksum}): "" when it matches, else the problem in words that
+// follow
 // "<file>: " ("59 data rows, manifest.json records 123 (truncated or edited ...)", ...).
 std::string CheckRecordedFile(const nlohmann::json& manifest, const std::string& name,
                               std::string_view content);

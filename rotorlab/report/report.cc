@@ -51,7 +51,6 @@ ReportSummary WriteReport(const std::filesystem::path& dir, const ReportOptions&
   }
   const FigurePlan plan = PlanFigures(results);
 
-
   // Draw into a folder of our own; it replaces figures/ only once every figure is there.
   const fs::path figures = dir / "figures";
   const fs::path fresh = dir / fmt::format(".figures.tmp-{}", static_cast<long>(::getpid()));

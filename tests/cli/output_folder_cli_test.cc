@@ -104,8 +104,8 @@ TEST_F(OutputFolderCli, OverwriteRemovesOnlyTheFilesTheMarkLists) {
   const fs::path stale = out / "runs" / "s7-step" / "fsmc" / "seed-2" / "result.json";
   ASSERT_TRUE(fs::exists(stale));
   // A run with one seed fewer: seed-2's folders must go, the user's files stay.
-  const Result r = Run("run " + Experiment(1).string() + " --quiet --overwrite --out " +
-                       out.string());
+  const Result r =
+      Run("run " + Experiment(1).string() + " --quiet --overwrite --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(fs::exists(stale.parent_path()));
   EXPECT_EQ(ReadFile(out / "notes.md"), "mine\n");
@@ -231,7 +231,8 @@ TEST_F(OutputFolderCli, StaleTemporariesAreRemovedByTheNextCommand) {
   std::ofstream(exp / "runs" / "s1-paper" / "fsmc" / "seed-1" / "result.json.tmp-999999-3") << "{";
   ASSERT_EQ(RunInto(exp, "--resume").exit_code, 0);
   EXPECT_FALSE(fs::exists(exp / ".figures.tmp-999999"));
-  EXPECT_FALSE(fs::exists(exp / "runs" / "s1-paper" / "fsmc" / "seed-1" / "result.json.tmp-999999-3"));
+  EXPECT_FALSE(
+      fs::exists(exp / "runs" / "s1-paper" / "fsmc" / "seed-1" / "result.json.tmp-999999-3"));
 }
 
 // No lock: two runs into one --out both exited 0 and mixed their results.
@@ -266,8 +267,8 @@ TEST_F(OutputFolderCli, TwoConcurrentRunsDoNotMix) {
   const fs::path clean = dir_ / "clean", out = dir_ / "out";
   ASSERT_EQ(Run("run " + exp.string() + " --quiet --out " + clean.string()).exit_code, 0);
   const std::string cli = ROTORLAB_CLI;
-  std::vector<std::string> args = {cli, "run", exp.string(), "--quiet", "--jobs", "1", "--out",
-                                   out.string()};
+  std::vector<std::string> args = {cli,      "run", exp.string(), "--quiet",
+                                   "--jobs", "1",   "--out",      out.string()};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -334,8 +335,7 @@ TEST_F(OutputFolderCli, ResumeRerunsCorruptEditedAndForeignResults) {
   EXPECT_NE(r.err.find(truncated.string() + ": truncated"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(edited.string() + ": edited since it was written"), std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find(swapped.string() + ": belongs to another run"), std::string::npos)
-      << r.err;
+  EXPECT_NE(r.err.find(swapped.string() + ": belongs to another run"), std::string::npos) << r.err;
   EXPECT_EQ(ReadFile(out / "metrics.csv"), clean);
   const auto manifest = nlohmann::json::parse(ReadFile(out / "manifest.json"));
   EXPECT_EQ(manifest["runs_resumed"], 5);

@@ -27,8 +27,8 @@
 #endif
 
 #include "cli_runner.h"
-#include "rotorlab/core/fnv1a.h"
 #include "figure_data.h"
+#include "rotorlab/core/fnv1a.h"
 
 namespace {
 

@@ -3,7 +3,6 @@
 // JSON keys.
 
 #include "rotorlab/io/experiment_writer.h"
-#include "rotorlab/io/run_record_reader.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -23,6 +22,7 @@
 
 #include "rotorlab/io/file_writer.h"
 #include "rotorlab/io/findings_writer.h"
+#include "rotorlab/io/run_record_reader.h"
 #include "rotorlab/metrics/run_metrics.h"
 
 namespace rotorlab::io {

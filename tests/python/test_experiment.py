@@ -152,6 +152,27 @@ def test_seeds_and_out_folder_rules(tmp_path, exp_file):
     assert not (tmp_path / "o/runs/s1-paper/dlsdf/seed-5").exists()
 
 
+def test_out_is_a_folder_rotorlab_owns(tmp_path, exp_file, short_s0):
+    # A folder of the user's files is refused, even with overwrite=True, and left as it was
+    # (docs/experiment-output.md "Folders rotorlab owns"); so is one of another kind.
+    mine = tmp_path / "mine"
+    (mine / "runs").mkdir(parents=True)
+    (mine / "runs" / "flight1.csv").write_text("t,x\n")
+    for overwrite in (False, True):
+        with pytest.raises(rotorlab.ConfigError, match="not a rotorlab output folder"):
+            rotorlab.run_experiment(exp_file, seeds=1, out=mine, overwrite=overwrite)
+        with pytest.raises(rotorlab.ConfigError, match="not a rotorlab output folder"):
+            rotorlab.simulate(short_s0, out=mine)
+    assert (mine / "runs" / "flight1.csv").read_text() == "t,x\n"
+    assert not (mine / ".rotorlab").exists()
+    rotorlab.simulate(short_s0, out=tmp_path / "run")
+    with pytest.raises(rotorlab.ConfigError, match="holds a single run"):
+        rotorlab.run_experiment(exp_file, seeds=1, out=tmp_path / "run")
+    r = rotorlab.run_experiment(exp_file, seeds=1, out=tmp_path / "o")
+    manifest = json.loads((tmp_path / "o/manifest.json").read_text())
+    assert manifest["files"]["metrics.csv"]["rows"] == len(r.metrics["seed"])
+
+
 def test_report_of_a_python_controller(tmp_path, exp_file):
     out = tmp_path / "out"
     rotorlab.run_experiment(exp_file, controllers={"mine": PythonPd()}, out=out, seeds=[1])
