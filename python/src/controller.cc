@@ -415,15 +415,6 @@ py::tuple Simulate(const ScenarioHandle& handle, py::object controller, std::str
     }
     scenario.seed = static_cast<std::uint64_t>(*seed);
   }
-  // The folder first, as `rotorlab simulate` opens it (io/output_folder.h).
-  std::unique_ptr<io::OutputFolder> folder;
-  if (out) {
-    try {
-      folder = io::OpenRunFolder(*out, {handle.source}, "out");
-    } catch (const io::FolderRefused& e) {
-      RaiseConfigError(e.what());
-    }
-  }
   std::unique_ptr<Controller> owned;
   PythonController* python = nullptr;
   if (!controller.is_none()) {
@@ -455,6 +446,16 @@ py::tuple Simulate(const ScenarioHandle& handle, py::object controller, std::str
   io::RunOutputInfo info;
   info.scenario_file = handle.source.empty() ? scenario.name : handle.source;
   info.git = ROTORLAB_GIT_DESCRIBE;
+  // The folder, as `rotorlab simulate` opens it (io/output_folder.h); only now, so that a run
+  // that failed leaves nothing behind.
+  std::unique_ptr<io::OutputFolder> folder;
+  if (out) {
+    try {
+      folder = io::OpenRunFolder(*out, {handle.source}, "out");
+    } catch (const io::FolderRefused& e) {
+      RaiseConfigError(e.what());
+    }
+  }
   nlohmann::json summary;
   {
     py::gil_scoped_release release;
