@@ -11,9 +11,12 @@
 //   plan.json                a sweep's plan (what `rotorlab merge` needs), written at the start
 //   metrics.csv, summary.json, summary.md   when every run is done (a shard writes none of them)
 //
-// Each run's result is written as soon as it finishes, so an interrupted experiment (Ctrl-C, kill)
-// keeps every finished run; --resume reuses them (same config hash only) and runs the rest, ending
-// with the same metrics.csv as an uninterrupted run. Under MPI rank 0 does all of this and the
+// The folder is opened through io::OutputFolder (locked for the whole command, refused unless
+// rotorlab made it; --overwrite removes only the files its journal lists). Each run's result is
+// written as soon as it finishes, so an interrupted experiment (Ctrl-C, kill) keeps every finished
+// run; --resume reuses them (same config hash only, each result.json checked: one that is
+// truncated, edited or another run's is run again with a warning) and runs the rest, ending with
+// the same metrics.csv as an uninterrupted run. Under MPI rank 0 does all of this and the
 // other ranks only compute (and write their runs' log.csv with --logs).
 
 #include <filesystem>
