@@ -154,6 +154,19 @@ TEST_F(SweepCli, MpiFailureEndsEveryRank) {
   EXPECT_EQ(Json(dir_ / "fail" / "manifest.json")["status"], "failed");
 }
 
+// Under MPI the other rank writes its runs' log.csv itself; rank 0 lists them in the folder's
+// journal all the same, so --overwrite removes them (docs/experiment-output.md "Folders rotorlab
+// owns").
+TEST_F(SweepCli, OverwriteRemovesTheLogsOfEveryMpiRank) {
+  const Result mpi = MpiSweep("mpi", "--jobs 1 --logs");
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.err;
+  ASSERT_EQ(rotorlab::cli_test::CountFiles(dir_ / "mpi" / "runs", "log.csv"), 24);
+  const Result again = Sweep("mpi", "--jobs 2 --overwrite");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(rotorlab::cli_test::CountFiles(dir_ / "mpi" / "runs", "log.csv"), 0);
+  EXPECT_EQ(rotorlab::cli_test::CountFiles(dir_ / "mpi" / "runs", "result.json"), 24);
+}
+
 TEST_F(SweepCli, ResumeAfterLostRunsGivesTheSameMetricsCsv) {
   ASSERT_EQ(Sweep("full", "--jobs 2").exit_code, 0);
   ASSERT_EQ(Sweep("cut", "--jobs 2").exit_code, 0);
