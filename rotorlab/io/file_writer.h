@@ -5,7 +5,8 @@
 // the old file or the new one, never a half-written one, and a failed or abandoned write leaves the
 // target untouched and no temporary behind. (No fsync: this protects against rotorlab failing or
 // being killed, not against power loss.) JSON files get a 2-space indent and a trailing newline so
-// that they diff cleanly and are byte-reproducible for the same content.
+// that they diff cleanly and are byte-reproducible for the same content. A committed file that lies
+// in an open output folder is recorded in that folder's journal (io/output_folder.h).
 
 #include <filesystem>
 #include <fstream>
