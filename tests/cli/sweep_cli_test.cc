@@ -141,13 +141,30 @@ TEST_F(SweepCli, JobsMpiAndMergedShardsGiveTheSameMetricsCsv) {
 // A rank that fails does not leave the others waiting: rank 0 cannot write (runs/ is a file),
 // records the failure and aborts every rank.
 TEST_F(SweepCli, MpiFailureEndsEveryRank) {
-  fs::create_directories(dir_ / "fail");
+  // A folder rotorlab marked as an experiment's (docs/experiment-output.md "Folders rotorlab
+  // owns") in which runs/ is a file of someone else's: --overwrite leaves it, rank 0 cannot write.
+  fs::create_directories(dir_ / "fail" / ".rotorlab");
+  Write("fail/.rotorlab/mark.json",
+        "{\"format\": \"rotorlab-folder-1\", \"kind\": \"experiment\", \"config_hash\": \"\"}\n");
   Write("fail/runs", "not a folder\n");
-  const Result r = MpiSweep("fail", "--jobs 1");
+  const Result r = MpiSweep("fail", "--jobs 1 --overwrite");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.exit_code, 124) << "mpirun hung and was killed by timeout";
   EXPECT_NE(r.err.find("ends every rank"), std::string::npos) << r.err;
   EXPECT_EQ(Json(dir_ / "fail" / "manifest.json")["status"], "failed");
+}
+
+// Under MPI the other rank writes its runs' log.csv itself; rank 0 lists them in the folder's
+// journal all the same, so --overwrite removes them (docs/experiment-output.md "Folders rotorlab
+// owns").
+TEST_F(SweepCli, OverwriteRemovesTheLogsOfEveryMpiRank) {
+  const Result mpi = MpiSweep("mpi", "--jobs 1 --logs");
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.err;
+  ASSERT_EQ(rotorlab::cli_test::CountFiles(dir_ / "mpi" / "runs", "log.csv"), 24);
+  const Result again = Sweep("mpi", "--jobs 2 --overwrite");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(rotorlab::cli_test::CountFiles(dir_ / "mpi" / "runs", "log.csv"), 0);
+  EXPECT_EQ(rotorlab::cli_test::CountFiles(dir_ / "mpi" / "runs", "result.json"), 24);
 }
 
 TEST_F(SweepCli, ResumeAfterLostRunsGivesTheSameMetricsCsv) {
