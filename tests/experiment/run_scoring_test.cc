@@ -177,7 +177,7 @@ TEST(PairedSeeding, SameSeedSameDisturbanceAndNoiseWhateverTheController) {
   }
   // A different seed gives a different realisation.
   RunSpec c = b;
-  c.params.seed = c.seed = 8;
+  c.params.seed = 8;
   SimLog log_c;
   ExecuteRun(c, log_c);
   double diff = 0.0;
