@@ -19,6 +19,7 @@
 #include "experiment_session.h"
 #include "rotorlab/config/builtin.h"
 #include "rotorlab/config/experiment_reader.h"
+#include "rotorlab/experiment/runner.h"
 
 namespace rotorlab::cli {
 namespace {
@@ -65,6 +66,14 @@ void CheckSeedsAndJobs(const std::optional<int>& seeds, int jobs) {
   if (jobs < 0) {
     throw ConfigError(ConfigError::Location{"--jobs", 0, "jobs"},
                       fmt::format("{} must be at least 1 (0 = all cores)", jobs));
+  }
+  CheckJobsMaximum(jobs);
+}
+
+void CheckJobsMaximum(int jobs) {
+  if (jobs > kMaxJobs) {
+    throw ConfigError(ConfigError::Location{"--jobs", 0, "jobs"},
+                      fmt::format("{} is above the maximum, {} worker threads", jobs, kMaxJobs));
   }
 }
 

@@ -188,6 +188,7 @@ Problem ReadProblem(const TuneOptions& opt) {
     throw ConfigError(ConfigError::Location{"--jobs", 0, "jobs"},
                       fmt::format("{} must be at least 1 (0 = all cores)", opt.jobs));
   }
+  CheckJobsMaximum(opt.jobs);
   if (opt.seeds && *opt.seeds < 1) {
     throw ConfigError(ConfigError::Location{"--seeds", 0, "seeds"},
                       fmt::format("{} must be at least 1", *opt.seeds));

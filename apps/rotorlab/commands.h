@@ -44,6 +44,8 @@ void PrintEarlyEnd(std::string_view scenario_name, const SimResult& result);
 
 // --seeds N >= 1 and --jobs N >= 0 (0: all cores); throws ConfigError naming the flag.
 void CheckSeedsAndJobs(const std::optional<int>& seeds, int jobs);
+// --jobs above kMaxJobs (experiment/runner.h): ConfigError naming --jobs and the maximum.
+void CheckJobsMaximum(int jobs);
 
 // An experiment file, or a built-in experiment's name when no such file exists; empty: the
 // built-in `reproduce`. `seeds` replaces the seeds with 1..N; `overrides` are --set values.

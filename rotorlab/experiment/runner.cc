@@ -1,9 +1,12 @@
 #include "rotorlab/experiment/runner.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 #include "rotorlab/experiment/run_scoring.h"
@@ -33,15 +36,20 @@ std::vector<RunRecord> RunPlan(const ExperimentPlan& plan, const RunnerOptions& 
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     if (skip.empty() || !skip[i]) todo.push_back(i);
   }
+  if (options.jobs > kMaxJobs) {
+    throw std::invalid_argument(
+        fmt::format("{} worker threads asked for; at most {}", options.jobs, kMaxJobs));
+  }
   int jobs =
       options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
   jobs = std::clamp(jobs, 1, std::max(1, static_cast<int>(todo.size())));
 
-  std::mutex mutex;  // guards next, records, error and the callback
+  std::mutex mutex;  // guards next, records, error, abandoned and the callback
   std::size_t next = 0;
   std::vector<RunRecord> records;
   records.reserve(todo.size());
   std::exception_ptr error;
+  bool abandoned = false;  // a worker thread could not be started: no run starts any more
 
   auto worker = [&] {
     SimLog log;  // reused across this worker's runs: Simulate() reserves what each needs
@@ -49,7 +57,7 @@ std::vector<RunRecord> RunPlan(const ExperimentPlan& plan, const RunnerOptions& 
       std::size_t run_index;
       {
         const std::lock_guard<std::mutex> lock(mutex);
-        if (error || next >= todo.size()) return;
+        if (error || abandoned || next >= todo.size()) return;
         if (options.stop && options.stop->load()) return;
         run_index = todo[next++];
       }
@@ -79,8 +87,23 @@ std::vector<RunRecord> RunPlan(const ExperimentPlan& plan, const RunnerOptions& 
   } else {
     std::vector<std::thread> threads;
     threads.reserve(static_cast<std::size_t>(jobs));
-    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+    std::string start_error;
+    for (int j = 0; j < jobs; ++j) {
+      try {
+        threads.emplace_back(worker);
+      } catch (const std::system_error& e) {
+        // Joinable threads must be joined before `threads` goes (or std::terminate): stop the
+        // ones started after their current run, join them, then report.
+        const std::lock_guard<std::mutex> lock(mutex);
+        abandoned = true;
+        start_error =
+            fmt::format("cannot start worker thread {} of {}: {}", j + 1, jobs, e.code().message());
+        break;
+      }
+    }
     for (auto& t : threads) t.join();
+    if (error) std::rethrow_exception(error);
+    if (abandoned) throw ThreadStartError(start_error);
   }
   if (error) std::rethrow_exception(error);
   std::sort(records.begin(), records.end(),

@@ -9,6 +9,7 @@
 #include <exception>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -64,9 +65,21 @@ struct RunnerOptions {
 // the run's log, valid only during the call.
 using RunDoneCallback = std::function<void(const RunRecord& record, const SimLog& log)>;
 
+// The most worker threads RunPlan starts (RunnerOptions::jobs; the CLI's --jobs refuses more).
+inline constexpr int kMaxJobs = 1024;
+
+// A worker thread could not be started (std::thread threw: no memory for its stack, a process
+// limit). The threads already started finished the runs they had begun and started no other, so
+// every finished run went through the done callback: the plan is interrupted, not failed.
+struct ThreadStartError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // Runs every plan.runs[i] with !skip[i] (skip may be empty: run all). Returns the records of the
 // runs executed, sorted by index. Exceptions from a run (a bug, not a divergence) stop the pool
-// and are rethrown here after the workers have joined.
+// and are rethrown here after the workers have joined; a worker thread that cannot be started
+// stops the pool the same way and throws ThreadStartError once the others have joined (never
+// std::terminate). More than kMaxJobs jobs throws std::invalid_argument before any run starts.
 std::vector<RunRecord> RunPlan(const ExperimentPlan& plan, const RunnerOptions& options,
                                const std::vector<bool>& skip, const RunDoneCallback& on_done);
 

@@ -3,9 +3,13 @@
 #include "rotorlab/experiment/run_scoring.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <stdexcept>
 #include <vector>
 
@@ -262,6 +266,60 @@ TEST(Runner, ControllerFactoryAndErrorsKeepTheOtherRuns) {
     return MakeScenarioController(run.params);
   };
   EXPECT_THROW(RunPlan(plan, stop, {}, {}), std::runtime_error);
+}
+
+TEST(Runner, RefusesMoreThanTheMaximumOfJobs) {
+  RunnerOptions options;
+  options.jobs = kMaxJobs + 1;
+  EXPECT_THROW(RunPlan(HookPlan(), options, {}, {}), std::invalid_argument);
+}
+
+// Issue 18: a worker thread that cannot be started (here: an address-space limit too small for
+// the stacks, set in a child process) used to reach std::terminate with the started threads still
+// joinable. Now the started threads finish their runs, every finished run reaches the callback,
+// and RunPlan throws ThreadStartError.
+TEST(Runner, AThreadThatCannotStartStopsThePoolWithoutTerminate) {
+  ExperimentPlan plan;
+  plan.name = "many";
+  ScenarioParams base;
+  base.horizon_s = 0.05;
+  base.controller = ControllerConfig("pd");
+  plan.groups.push_back({"s", "pd"});
+  for (std::uint64_t seed = 1; seed <= 400; ++seed) {
+    plan.seeds.push_back(seed);
+    RunSpec run{plan.runs.size(), "s", "pd", seed, base};
+    run.params.seed = seed;
+    plan.runs.push_back(run);
+  }
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    // The address space in use now, plus 64 MB: room for a few 8-MB stacks, not for 400.
+    unsigned long pages = 0;
+    std::FILE* statm = std::fopen("/proc/self/statm", "r");
+    if (statm == nullptr || std::fscanf(statm, "%lu", &pages) != 1) _exit(3);
+    std::fclose(statm);
+    const rlim_t limit = pages * static_cast<rlim_t>(sysconf(_SC_PAGE_SIZE)) + (64u << 20);
+    const rlimit as{limit, limit};
+    if (setrlimit(RLIMIT_AS, &as) != 0) _exit(3);
+    RunnerOptions options;
+    options.jobs = 400;
+    std::size_t done = 0;
+    try {
+      RunPlan(plan, options, {}, [&](const RunRecord&, const SimLog&) { ++done; });
+    } catch (const ThreadStartError& e) {
+      const bool named = std::string(e.what()).find("cannot start worker thread") == 0;
+      _exit(named && done <= 400 ? 0 : 4);
+    } catch (...) {
+      _exit(5);
+    }
+    _exit(6);  // every thread started: the limit did not bite
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "the child ended by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "3: no limit set, 4: wrong message or count, 5: another "
+                                       "exception, 6: no thread failed to start";
 }
 
 }  // namespace
