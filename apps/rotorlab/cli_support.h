@@ -2,7 +2,10 @@
 // Pieces shared by the subcommands that run many simulations (run, reproduce, sweep, tune, merge).
 
 #include <atomic>
+#include <cstdint>
+#include <exception>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 
 namespace rotorlab {
@@ -16,14 +19,30 @@ namespace rotorlab::cli {
 // warning, not an error: validate and analyze still exit 0.
 void PrintGainWarnings(std::string_view file, const ScenarioParams& scenario);
 
+// An exception's message for the user. A std::filesystem::filesystem_error becomes "PATH: what
+// failed: OS reason" (libstdc++'s own text puts the path last, in brackets); any other is what().
+std::string DescribeIoError(const std::exception& e);
+
+// The memory this process may use: the physical memory, or the address-space limit (RLIMIT_AS,
+// `ulimit -v`) when that is lower.
+std::uint64_t MemoryLimitBytes();
+
+// "12.3 GB", "45.0 MB": bytes in decimal units, for messages.
+std::string FormatBytes(std::uint64_t bytes);
+
+// Empty when `runs_at_once` runs of `scenario` held at once (one per worker thread) fit within
+// MemoryLimitBytes(); otherwise why not: the bytes needed, from horizon_s, rates.log_hz and the
+// log's columns (docs/log-format.md#memory), and the limit.
+std::string RunMemoryShortfall(const ScenarioParams& scenario, std::uint64_t runs_at_once);
+
 // Bad input found before anything is written: one line on stderr, exit 2.
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// While one is alive, SIGINT and SIGTERM set Flag() (runners poll it and stop after the runs in
-// flight, so finished results are kept); a second signal ends the process the usual way.
-// Restore() (or the destructor) puts the previous handlers back.
+// While one is alive, SIGINT, SIGTERM, SIGHUP and SIGUSR1 set Flag() (runners poll it and stop
+// after the runs in flight, so finished results are kept); a second signal ends the process the
+// usual way. Restore() (or the destructor) puts the previous handlers back.
 class StopOnSignal {
  public:
   StopOnSignal();
@@ -38,6 +57,8 @@ class StopOnSignal {
   using Handler = void (*)(int);
   Handler old_int_ = nullptr;
   Handler old_term_ = nullptr;
+  Handler old_hup_ = nullptr;
+  Handler old_usr1_ = nullptr;
   bool installed_ = false;
 };
 

@@ -4,13 +4,16 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <new>
 #include <string>
 #include <vector>
 
+#include "cli_support.h"
 #include "commands.h"
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/io/run_output.h"
+#include "rotorlab/sim/run_memory.h"
 #include "rotorlab/sim/simulator.h"
 #include "rotorlab/trajectory/trajectory.h"
 #include "rotorlab_version.h"
@@ -76,9 +79,26 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
         CheckFeasibility(*trajectory, scenario.airframe, scenario.horizon_s);
     for (const auto& w : feasibility.warnings) fmt::print(stderr, "warning: {}\n", w);
 
+    // The whole log is held (its metrics need every row): refuse, before anything is allocated or
+    // written, a run whose log cannot fit (docs/log-format.md#memory).
+    if (const std::string shortfall = RunMemoryShortfall(scenario, 1); !shortfall.empty()) {
+      fmt::print(stderr, "rotorlab simulate: {}: {}\n", opt->scenario, shortfall);
+      exit_code = kExitBadInput;
+      return;
+    }
     auto controller = MakeScenarioController(scenario);
     SimLog log;
-    const SimResult result = Simulate(scenario, *controller, log);
+    SimResult result;
+    try {
+      result = Simulate(scenario, *controller, log);
+    } catch (const std::bad_alloc&) {
+      fmt::print(stderr,
+                 "rotorlab simulate: {}: out of memory while simulating (the log alone needs {}); "
+                 "shorten horizon_s or lower rates.log_hz\n",
+                 opt->scenario, FormatBytes(RunMemoryOf(scenario).log_bytes));
+      exit_code = kExitFailure;
+      return;
+    }
 
     try {
       io::WriteRunOutputs(opt->out_dir, scenario, result, log,

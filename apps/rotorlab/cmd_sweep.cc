@@ -1,6 +1,6 @@
 // `rotorlab sweep EXPERIMENT --seeds N [--grid dotted.key=v1,v2,...]... [--set key=value]...
 //                 --out DIR [--jobs N] [--logs] [--resume] [--overwrite] [--quiet]
-//                 [--shard I/N] [--mpi]`
+//                 [--shard I/N] [--mpi [--mpi-timeout SECONDS]]`
 // (issue 7, docs/sweeps.md): the experiment at every point of the grid, the same outputs as
 // `rotorlab run` plus the statistics per grid point. --shard runs one slice into DIR for
 // `rotorlab merge`; --mpi (under mpirun) splits the runs across the ranks and rank 0 writes.
@@ -14,12 +14,14 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "commands.h"
 #include "experiment_session.h"
 #include "mpi_world.h"
 #include "rotorlab/config/config_error.h"
+#include "rotorlab/config/experiment_reader.h"
 #include "rotorlab/experiment/sweep.h"
 
 namespace rotorlab::cli {
@@ -33,6 +35,7 @@ struct SweepOptions {
   std::vector<std::string> grid;
   std::string shard;
   bool mpi = false;
+  int mpi_timeout_s = MpiWorld::kDefaultTimeoutS;
   SessionOptions session;  // --out, --jobs, --set, --logs, --resume, --overwrite, --quiet
 };
 
@@ -90,6 +93,13 @@ SweepPlan LoadSweep(const SweepOptions& opt, std::optional<Shard>& shard) {
   if (grid.empty()) {
     points.push_back(std::move(base));
   } else {
+    if (base.runs.size() > kMaxExperimentRuns / n) {
+      throw ConfigError(kGridFlag, 0, "",
+                        fmt::format("{} grid points x {} runs each is more than the {} runs a "
+                                    "sweep may hold (each keeps its resolved scenario in memory); "
+                                    "split the grid into several sweeps",
+                                    n, base.runs.size(), kMaxExperimentRuns));
+    }
     base = ExperimentPlan();
     points.reserve(n);
     for (std::size_t p = 0; p < n; ++p) {
@@ -105,11 +115,59 @@ SweepPlan LoadSweep(const SweepOptions& opt, std::optional<Shard>& shard) {
   return CombineGridPoints(std::move(points), std::move(grid));
 }
 
+// The arguments every rank must share, one "name=value" line each (all but --jobs: each node may
+// have its own number of cores).
+std::vector<std::pair<std::string, std::string>> PlanArguments(const SweepOptions& opt) {
+  const auto list = [](const std::vector<std::string>& values) {
+    std::string out;
+    for (const std::string& v : values) out += fmt::format("{}{}", out.empty() ? "" : " ", v);
+    return out;
+  };
+  const SessionOptions& s = opt.session;
+  return {{"EXPERIMENT", opt.experiment},
+          {"--seeds", std::to_string(opt.seeds)},
+          {"--grid", list(opt.grid)},
+          {"--set", list(s.overrides)},
+          {"--shard", opt.shard.empty() ? std::string("(none)") : opt.shard},
+          {"--out", s.out_dir},
+          {"--logs", s.logs ? "yes" : "no"},
+          {"--resume", s.resume ? "yes" : "no"},
+          {"--overwrite", s.overwrite ? "yes" : "no"},
+          {"--mpi-timeout", std::to_string(opt.mpi_timeout_s)}};
+}
+
+// Collective: 0 when every rank was given rank 0's arguments; otherwise each differing rank names
+// the first argument that differs, and every rank returns kExitBadInput (MPMD launches such as
+// `mpirun -np 1 rotorlab sweep --shard 1/2 ... : -np 1 rotorlab sweep --shard 2/2 ...` would
+// otherwise write a folder marked complete from two different slices).
+int CheckSamePlanArguments(const SweepOptions& opt, const MpiWorld& mpi) {
+  const auto mine = PlanArguments(opt);
+  std::string text;
+  for (const auto& [name, value] : mine) text += name + '\n' + value + '\n';
+  mpi.Broadcast(text);
+  std::vector<std::string> lines;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t end = text.find('\n', at);
+    lines.push_back(text.substr(at, end - at));
+    at = end == std::string::npos ? text.size() : end + 1;
+  }
+  bool differs = lines.size() != 2 * mine.size();
+  for (std::size_t i = 0; !differs && i < mine.size(); ++i) {
+    if (lines[2 * i + 1] == mine[i].second) continue;
+    differs = true;
+    fmt::print(stderr,
+               "rotorlab sweep: rank {}: {} {}, rank 0 has {}: every rank must run the same "
+               "sweep (the same arguments; only --jobs may differ)\n",
+               mpi.rank(), mine[i].first, mine[i].second, lines[2 * i + 1]);
+  }
+  return mpi.AgreeOnCode(differs ? kExitBadInput : kExitOk);
+}
+
 int SweepCommand(const SweepOptions& opt) {
   std::unique_ptr<MpiWorld> mpi;
   if (opt.mpi) {
     try {
-      mpi = std::make_unique<MpiWorld>();
+      mpi = std::make_unique<MpiWorld>(opt.mpi_timeout_s);
     } catch (const std::exception& e) {
       fmt::print(stderr, "rotorlab sweep: --mpi: {}\n", e.what());
       return kExitFailure;
@@ -124,6 +182,8 @@ int SweepCommand(const SweepOptions& opt) {
       fmt::print(stderr, "rotorlab sweep: rank {}: {}\n", mpi->rank(), message);
     }
   };
+
+  if (mpi != nullptr && CheckSamePlanArguments(opt, *mpi) != kExitOk) return kExitBadInput;
 
   std::optional<SweepPlan> sweep;
   std::optional<Shard> shard;
@@ -190,6 +250,11 @@ void RegisterSweep(CLI::App& app, int& exit_code) {
                   "combine the shards with `rotorlab merge`");
   cmd->add_flag("--mpi", opt->mpi,
                 "split the runs across the ranks of `mpirun -np K`; rank 0 writes the outputs");
+  cmd->add_option("--mpi-timeout", opt->mpi_timeout_s,
+                  fmt::format("with --mpi: end the job (exit 1) when a rank is silent this many "
+                              "seconds (default {}, at most {})",
+                              MpiWorld::kDefaultTimeoutS, MpiWorld::kMaxTimeoutS))
+      ->check(CLI::Range(1, MpiWorld::kMaxTimeoutS));
   cmd->callback([opt, &exit_code] { exit_code = SweepCommand(*opt); });
 }
 

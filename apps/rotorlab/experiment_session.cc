@@ -9,6 +9,7 @@
 #include <atomic>
 #include <ctime>
 #include <map>
+#include <new>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -25,6 +26,7 @@
 #include "rotorlab/io/file_writer.h"
 #include "rotorlab/io/trace_writer.h"
 #include "rotorlab/plugin/plugin_loader.h"
+#include "rotorlab/sim/run_memory.h"
 #include "rotorlab_version.h"
 #include "study_tuning.h"
 
@@ -69,6 +71,7 @@ class Session {
  private:
   bool sweep() const { return sweep_ != nullptr; }
   fs::path Dir(const RunSpec& run) const { return RunDir(out_, run, sweep()); }
+  int CheckMemory();
   int Prepare();
   nlohmann::json Manifest(const std::string& status) const;
   void OnRunDone(const RunRecord& record, const SimLog* log);
@@ -85,9 +88,11 @@ class Session {
   fs::path out_;
   fs::path manifest_path_;
   int jobs_;
-  std::size_t slice_runs_ = 0;  // runs of this shard (all without --shard)
+  std::size_t slice_runs_ = 0;           // runs of this shard (all without --shard)
+  std::uint64_t largest_run_bytes_ = 0;  // RunMemoryOf's largest total over the slice
   std::map<std::string, std::size_t> per_scenario_;
   std::vector<RunRecord> done_;
+  std::size_t written_ = 0;  // result.json files this execution wrote (all ranks' under MPI)
   std::vector<bool> resumed_;
   std::string started_;
   std::unique_ptr<ExperimentProgress> progress_;
@@ -122,6 +127,35 @@ nlohmann::json Session::Manifest(const std::string& status) const {
     m["mpi_ranks"] = mpi_ != nullptr ? mpi_->size() : 1;
   }
   return m;
+}
+
+// Before anything is written: every worker thread holds one run's log at a time (and only that:
+// a run's log is dropped once it is scored and its files written, with or without --logs), so the
+// command needs min(jobs, runs) times the largest run's memory (docs/log-format.md#memory).
+int Session::CheckMemory() {
+  const Shard shard = shard_.value_or(Shard{});
+  const RunSpec* largest = nullptr;
+  std::uint64_t largest_bytes = 0;
+  for (const RunSpec& run : plan_.runs) {
+    if (!InShard(run.index, shard)) continue;
+    const std::uint64_t bytes = RunMemoryOf(run.params).total();
+    if (largest == nullptr || bytes > largest_bytes) {
+      largest = &run;
+      largest_bytes = bytes;
+    }
+  }
+  if (largest == nullptr) return kExitOk;
+  largest_run_bytes_ = largest_bytes;
+  const int ranks_here = mpi_ != nullptr ? mpi_->size() : 1;
+  const std::size_t per_rank = (slice_runs_ + static_cast<std::size_t>(ranks_here) - 1) /
+                               static_cast<std::size_t>(ranks_here);
+  const std::uint64_t at_once = std::max<std::uint64_t>(
+      1, std::min<std::uint64_t>(static_cast<std::uint64_t>(jobs_), per_rank));
+  const std::string shortfall = RunMemoryShortfall(largest->params, at_once);
+  if (shortfall.empty()) return kExitOk;
+  fmt::print(stderr, "rotorlab {}: {}: {} / {}: {}\n", opt_.command, opt_.source, largest->scenario,
+             largest->controller, shortfall);
+  return kExitBadInput;
 }
 
 // The folder, on the writing process only: refuse what would lose results, collect what --resume
@@ -197,6 +231,11 @@ int Session::Prepare() {
         done_.push_back(std::move(record));
       }
     }
+  } catch (const fs::filesystem_error& e) {
+    // Removing or reading the folder failed (a read-only file system, permissions): an I/O
+    // failure, not bad input.
+    fmt::print(stderr, "rotorlab {}: {}\n", command, DescribeIoError(e));
+    return kExitFailure;
   } catch (const std::exception& e) {
     fmt::print(stderr, "rotorlab {}: {}\n", command, e.what());
     return kExitBadInput;
@@ -209,7 +248,7 @@ int Session::Prepare() {
     if (sweep()) io::WriteJsonAtomic(out_ / "plan.json", io::SweepPlanToJson(*sweep_));
     io::WriteJsonAtomic(manifest_path_, Manifest("running"));
   } catch (const std::exception& e) {
-    fmt::print(stderr, "rotorlab {}: {}\n", command, e.what());
+    fmt::print(stderr, "rotorlab {}: {}\n", command, DescribeIoError(e));
     return kExitFailure;
   }
   return kExitOk;
@@ -233,6 +272,7 @@ void Session::OnRunDone(const RunRecord& record, const SimLog* log) {
   fs::create_directories(dir);
   io::WriteFileAtomic(dir / "scenario.yaml", DumpScenarioYaml(run.params));
   io::WriteJsonAtomic(dir / "result.json", io::RunRecordToJson(record));  // completion mark
+  ++written_;
   progress_->RunFinished(record.scenario);
 }
 
@@ -267,7 +307,10 @@ void Session::RunTimingPass(ExperimentSummary& summary) const {
 
 int Session::Execute() {
   const char* command = opt_.command.c_str();
-  int code = writer_ ? Prepare() : kExitOk;
+  int code = CheckMemory();
+  if (mpi_ != nullptr) code = mpi_->AgreeOnCode(code);  // each rank checks its own machine
+  if (code != kExitOk) return code;
+  code = writer_ ? Prepare() : kExitOk;
   code = Collective(code);
   if (code != kExitOk) return code;
   // Tuned studies are tuned first (never in a sweep: cmd_sweep refuses them).
@@ -301,6 +344,7 @@ int Session::Execute() {
   StopOnSignal stop_on_signal;
   std::atomic<bool>* const stop = &StopOnSignal::Flag();
   std::string error;
+  bool threads_failed = false;  // every finished run was kept: interrupted, resumable
   std::vector<RunRecord> fresh;
   const auto on_run_done = [this](const RunRecord& record, const SimLog* log) {
     OnRunDone(record, log);
@@ -317,8 +361,17 @@ int Session::Execute() {
       fresh = RunPlan(plan_, runner, skip, [&](const RunRecord& record, const SimLog& log) {
         on_run_done(record, &log);
       });
-    } catch (const std::exception& e) {
+    } catch (const ThreadStartError& e) {
       error = e.what();
+      threads_failed = true;
+    } catch (const std::bad_alloc&) {
+      // Past CheckMemory: other processes took the memory, or the plan itself is large.
+      error = fmt::format(
+          "out of memory while running (each of the {} worker threads holds one run's log, "
+          "up to {}); lower --jobs, or shorten horizon_s or lower rates.log_hz",
+          jobs_, FormatBytes(largest_run_bytes_));
+    } catch (const std::exception& e) {
+      error = DescribeIoError(e);
     }
   }
   stop_on_signal.Restore();
@@ -335,16 +388,24 @@ int Session::Execute() {
   const bool complete = done_.size() == slice_runs_;
 
   if (!error.empty()) {
+    // RunPlan's records are lost when it throws: count the results on disk, the resumed ones and
+    // those written here.
+    const std::size_t kept = resumed_runs + written_;
     try {
-      nlohmann::json m = Manifest("failed");
-      m["runs_done"] = done_.size();
+      nlohmann::json m = Manifest(threads_failed ? "interrupted" : "failed");
+      m["runs_done"] = kept;
+      m["ended_utc"] = UtcNow();
       io::WriteJsonAtomic(manifest_path_, m);
     } catch (const std::exception&) {
       // The message below matters more; the runs are kept either way.
     }
     const std::string message =
-        fmt::format("rotorlab {}: {} ({} of {} runs kept in {})", command, error, done_.size(),
-                    slice_runs_, (out_ / "runs").string());
+        threads_failed ? fmt::format(
+                             "rotorlab {}: {}; lower --jobs ({} of {} runs kept in {}; rerun with "
+                             "--resume to finish)",
+                             command, error, kept, slice_runs_, (out_ / "runs").string())
+                       : fmt::format("rotorlab {}: {} ({} of {} runs kept in {})", command, error,
+                                     kept, slice_runs_, (out_ / "runs").string());
     if (mpi_ != nullptr) mpi_->Abort(message);
     fmt::print(stderr, "{}\n", message);
     return kExitFailure;
@@ -357,7 +418,7 @@ int Session::Execute() {
       io::WriteJsonAtomic(manifest_path_, m);
     } catch (const std::exception& e) {
       // Caught here so that under MPI every rank still reaches the last collective.
-      fmt::print(stderr, "rotorlab {}: {}\n", command, e.what());
+      fmt::print(stderr, "rotorlab {}: {}\n", command, DescribeIoError(e));
       return Collective(kExitFailure);
     }
     fmt::print(stderr,
@@ -375,7 +436,7 @@ int Session::Execute() {
     m["ended_utc"] = UtcNow();
     io::WriteJsonAtomic(manifest_path_, m);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "rotorlab {}: {}\n", command, e.what());
+    fmt::print(stderr, "rotorlab {}: {}\n", command, DescribeIoError(e));
     return Collective(kExitFailure);
   }
   std::size_t diverged = 0;

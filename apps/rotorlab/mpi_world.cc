@@ -13,8 +13,10 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 #include <utility>
+#include <vector>
 
 #include "rotorlab/io/experiment_writer.h"
 
@@ -23,11 +25,17 @@ namespace {
 
 constexpr int kTagRecord = 1;  // payload: RunRecordToJson text
 constexpr int kTagDone = 2;    // payload: "ok" or "error: MESSAGE"
+constexpr int kTagAlive = 3;   // payload: empty; a rank's heartbeat while its runs run
 constexpr std::string_view kErrorPrefix = "error: ";
 
 // Polling interval while waiting: short next to a run (tens of ms and more), long enough that an
 // idle rank costs nothing measurable.
 constexpr auto kPoll = std::chrono::microseconds(500);
+
+// How often a rank other than 0 says it is alive while its runs run (any message counts).
+constexpr auto kHeartbeat = std::chrono::seconds(1);
+
+using Clock = std::chrono::steady_clock;
 
 void Check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw std::runtime_error(fmt::format("MPI: {} failed ({})", what, rc));
@@ -60,7 +68,7 @@ std::string Describe(const std::exception_ptr& e) {
 
 }  // namespace
 
-MpiWorld::MpiWorld() {
+MpiWorld::MpiWorld(int timeout_s) : timeout_s_(timeout_s) {
   int provided = 0;
   Check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
   // Errors come back as codes (Check) instead of aborting inside the library without a word.
@@ -76,21 +84,47 @@ MpiWorld::~MpiWorld() {
   MPI_Finalize();
 }
 
+void MpiWorld::Wait(void* request, const char* what) const {
+  auto* r = static_cast<MPI_Request*>(request);
+  const auto start = Clock::now();
+  for (;;) {
+    int done = 0;
+    Check(MPI_Test(r, &done, MPI_STATUS_IGNORE), what);
+    if (done) return;
+    // Only rank 0 judges: the others wait for it as long as it takes (rank 0 may be writing the
+    // folder, or judging a silent rank itself).
+    if (root() && Clock::now() - start > std::chrono::seconds(timeout_s_)) {
+      Abort(
+          fmt::format("rotorlab sweep: --mpi: not every rank reached {} within {} s "
+                      "(--mpi-timeout): a rank is stopped, lost or much slower",
+                      what, timeout_s_));
+    }
+    std::this_thread::sleep_for(kPoll);
+  }
+}
+
 int MpiWorld::AgreeOnCode(int code) const {
   int out = code;
-  Check(MPI_Allreduce(&code, &out, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD), "MPI_Allreduce");
+  MPI_Request request;
+  Check(MPI_Iallreduce(&code, &out, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD, &request),
+        "MPI_Iallreduce");
+  Wait(&request, "MPI_Iallreduce");
   return out;
 }
 
 int MpiWorld::BroadcastInt(int value) const {
-  Check(MPI_Bcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Bcast");
+  MPI_Request request;
+  Check(MPI_Ibcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD, &request), "MPI_Ibcast");
+  Wait(&request, "MPI_Ibcast");
   return value;
 }
 
 void MpiWorld::Broadcast(std::string& text) const {
   int n = BroadcastInt(static_cast<int>(text.size()));
   text.resize(static_cast<std::size_t>(n));
-  Check(MPI_Bcast(text.data(), n, MPI_CHAR, 0, MPI_COMM_WORLD), "MPI_Bcast");
+  MPI_Request request;
+  Check(MPI_Ibcast(text.data(), n, MPI_CHAR, 0, MPI_COMM_WORLD, &request), "MPI_Ibcast");
+  Wait(&request, "MPI_Ibcast");
 }
 
 void MpiWorld::Broadcast(std::vector<bool>& mask) const {
@@ -120,7 +154,7 @@ MpiWorld::Outcome MpiWorld::Run(const ExperimentPlan& plan, int jobs, std::atomi
   RunnerOptions options;
   options.jobs = jobs;
   options.stop = stop;
-  std::thread runner([&] {
+  const auto run_all = [&] {
     try {
       std::vector<RunRecord> mine =
           RunPlan(plan, options, skip, [&](const RunRecord& record, const SimLog& log) {
@@ -134,9 +168,20 @@ MpiWorld::Outcome MpiWorld::Run(const ExperimentPlan& plan, int jobs, std::atomi
       failure = std::current_exception();
     }
     finished.store(true);
-  });
+  };
+  std::thread runner;
+  try {
+    runner = std::thread(run_all);
+  } catch (const std::system_error& e) {
+    // No thread for the runs (no memory for its stack): the runs run nowhere; say so like any
+    // other failure of this rank, never std::terminate.
+    failure = std::make_exception_ptr(std::runtime_error(
+        fmt::format("cannot start the thread of the runs: {}", e.code().message())));
+    finished.store(true);
+  }
 
   if (!root()) {
+    auto last_sent = Clock::now();
     for (;;) {
       std::deque<std::string> batch;
       const bool last = finished.load();  // read before draining: nothing can follow it
@@ -145,10 +190,15 @@ MpiWorld::Outcome MpiWorld::Run(const ExperimentPlan& plan, int jobs, std::atomi
         batch.swap(outbox);
       }
       for (const std::string& text : batch) SendText(text, kTagRecord);
+      if (!batch.empty()) last_sent = Clock::now();
       if (last && batch.empty()) break;
+      if (Clock::now() - last_sent >= kHeartbeat) {
+        SendText(std::string(), kTagAlive);
+        last_sent = Clock::now();
+      }
       if (batch.empty()) std::this_thread::sleep_for(kPoll);
     }
-    runner.join();
+    if (runner.joinable()) runner.join();
     if (failure) out.error = Describe(failure);
     SendText(out.error.empty() ? std::string("ok") : std::string(kErrorPrefix) + out.error,
              kTagDone);
@@ -161,8 +211,20 @@ MpiWorld::Outcome MpiWorld::Run(const ExperimentPlan& plan, int jobs, std::atomi
     if (stop != nullptr) stop->store(true);
   };
   int pending = size_ - 1;
+  std::vector<bool> rank_done(static_cast<std::size_t>(size_), false);
+  std::vector<Clock::time_point> heard(static_cast<std::size_t>(size_), Clock::now());
+  const auto timeout = std::chrono::seconds(timeout_s_);
   // A failure of rank 0's own runs ends the wait too: the caller aborts every rank.
   while (out.error.empty() && (pending > 0 || !finished.load()) && !(finished.load() && failure)) {
+    const auto now = Clock::now();
+    for (int r = 1; r < size_ && out.error.empty(); ++r) {
+      const auto i = static_cast<std::size_t>(r);
+      if (rank_done[i] || now - heard[i] <= timeout) continue;
+      fail(fmt::format("rank {}: silent for {} s (--mpi-timeout {}): stopped, or its node lost", r,
+                       std::chrono::duration_cast<std::chrono::seconds>(now - heard[i]).count(),
+                       timeout_s_));
+    }
+    if (!out.error.empty()) break;
     int flag = 0;
     MPI_Status status;
     Check(MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status), "MPI_Iprobe");
@@ -177,8 +239,11 @@ MpiWorld::Outcome MpiWorld::Run(const ExperimentPlan& plan, int jobs, std::atomi
                    MPI_STATUS_IGNORE),
           "MPI_Recv");
     const int source = status.MPI_SOURCE;
+    heard[static_cast<std::size_t>(source)] = Clock::now();
+    if (status.MPI_TAG == kTagAlive) continue;
     if (status.MPI_TAG == kTagDone) {
       --pending;
+      rank_done[static_cast<std::size_t>(source)] = true;
       if (text.starts_with(kErrorPrefix)) {
         fail(fmt::format("rank {}: {}", source, text.substr(kErrorPrefix.size())));
       }
@@ -208,7 +273,7 @@ MpiWorld::Outcome MpiWorld::Run(const ExperimentPlan& plan, int jobs, std::atomi
       fail(e.what());  // writing the result failed here, on rank 0
     }
   }
-  runner.join();
+  if (runner.joinable()) runner.join();
   if (failure) fail(fmt::format("rank 0: {}", Describe(failure)));
   return out;
 }

@@ -11,6 +11,11 @@
 // short sleeps rather than spinning in a blocking call, so a rank's MPI traffic does not take a
 // core from its worker threads. A failure on any rank ends in MPI_Abort with a message naming the
 // rank, so no rank waits for ever.
+//
+// Silence (issue 18): while the runs run, every rank other than 0 sends rank 0 a heartbeat at
+// least once a second besides its records; a rank rank 0 has not heard from for timeout_s seconds
+// (--mpi-timeout: stopped with SIGSTOP, its node lost without its connection closing) fails the
+// job with a message naming it. Rank 0's collective calls wait at most timeout_s as well.
 
 #include <atomic>
 #include <functional>
@@ -25,14 +30,20 @@ namespace rotorlab::cli {
 
 class MpiWorld {
  public:
+  // --mpi-timeout's default, in seconds (docs/sweeps.md#mpi).
+  static constexpr int kDefaultTimeoutS = 300;
+  // The longest --mpi-timeout accepted (a day).
+  static constexpr int kMaxTimeoutS = 86400;
+
   // MPI_Init_thread; throws std::runtime_error when MPI cannot start or cannot give a funneled
   // thread level.
-  MpiWorld();
+  explicit MpiWorld(int timeout_s = kDefaultTimeoutS);
   ~MpiWorld();  // MPI_Finalize, unless aborted
   MpiWorld(const MpiWorld&) = delete;
   MpiWorld& operator=(const MpiWorld&) = delete;
 
   int rank() const { return rank_; }
+  int timeout_s() const { return timeout_s_; }
   int size() const { return size_; }
   bool root() const { return rank_ == 0; }
 
@@ -63,8 +74,13 @@ class MpiWorld {
               const std::vector<bool>& skip, const RecordCallback& on_done) const;
 
  private:
+  // Completes a non-blocking collective by polling; on rank 0, gives up after timeout_s with a
+  // message naming `what` and ends every rank.
+  void Wait(void* request, const char* what) const;
+
   int rank_ = 0;
   int size_ = 1;
+  int timeout_s_ = kDefaultTimeoutS;
 };
 
 }  // namespace rotorlab::cli

@@ -1064,6 +1064,15 @@ class ExperimentReader {
     hash.Add("rotorlab-experiment-1");
     hash.Add(plan_.name);
     for (const std::uint64_t seed : plan_.seeds) hash.Add(fmt::format("{}", seed));
+    // Checked before anything is expanded: 300 x 300 labels x 100 seeds would otherwise allocate
+    // 9 million resolved scenarios and die in std::bad_alloc without a word.
+    if (plan_.groups.size() > kMaxExperimentRuns / std::max<std::size_t>(plan_.seeds.size(), 1)) {
+      Fail(Origin{0, ""},
+           fmt::format("{} scenario x controller pairs x {} seeds is more than the {} runs an "
+                       "experiment may hold (each keeps its resolved scenario in memory); split it "
+                       "into several experiments or use fewer seeds",
+                       plan_.groups.size(), plan_.seeds.size(), kMaxExperimentRuns));
+    }
     plan_.runs.reserve(plan_.groups.size() * plan_.seeds.size());
     for (const RunGroup& group : plan_.groups) {
       const ScenarioParams params =

@@ -30,6 +30,10 @@ struct ControllerDefinition {
 };
 
 // What the command line (or the Python module's run_experiment) adds to an experiment file.
+// The most runs one experiment (or one sweep, over all its grid points) may expand to: every run
+// holds its fully resolved scenario in memory from the start (issue 18, docs/experiment-format.md).
+inline constexpr std::size_t kMaxExperimentRuns = 1000000;
+
 struct ExperimentLoadOptions {
   std::optional<int> seed_count;  // --seeds N: replaces the file's seeds with 1..N (N >= 1)
   // Replaces the file's seeds with these (unique, each >= 1); errors name the source "seeds".

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
@@ -17,7 +18,8 @@
 namespace rotorlab::io {
 
 // Writes `content` to `path` atomically. Throws std::runtime_error naming the path and the system
-// error on failure (the temporary file is removed).
+// error on failure ("out/metrics.csv: write failed: No space left on device"; the temporary file is
+// removed).
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view content);
 
 // Streaming form for large files:
@@ -35,8 +37,9 @@ class AtomicFileWriter {
   std::ostream& stream() { return stream_; }
 
   // Flushes, closes and renames the temporary file over the target. Throws std::runtime_error
-  // (after removing the temporary) when any write, the close or the rename failed; throws
-  // std::logic_error when called a second time.
+  // (after removing the temporary) when any write, the close or the rename failed, naming the
+  // target and the OS reason of the first failure (a write that failed while streaming included);
+  // throws std::logic_error when called a second time.
   void Commit();
 
   const std::filesystem::path& path() const { return path_; }
@@ -45,9 +48,12 @@ class AtomicFileWriter {
  private:
   void Discard() noexcept;
 
+  class Buffer;  // a stream buffer on the file descriptor that keeps the errno of a failed write
+
   std::filesystem::path path_;
   std::filesystem::path temp_path_;
-  std::ofstream stream_;
+  std::unique_ptr<Buffer> buffer_;
+  std::ostream stream_;
   bool done_ = false;
 };
 

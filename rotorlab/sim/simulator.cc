@@ -12,6 +12,7 @@
 #include "rotorlab/control/laws/attitude_errors.h"
 #include "rotorlab/core/rotation.h"
 #include "rotorlab/estimation/acceleration.h"
+#include "rotorlab/sim/run_memory.h"
 
 namespace rotorlab {
 
@@ -61,6 +62,19 @@ std::unique_ptr<Controller> MakeScenarioController(const ScenarioParams& scenari
 
 std::size_t LogCapacity(const ScenarioParams& scenario) {
   return static_cast<std::size_t>(TotalSteps(scenario) / scenario.rates.log_every()) + 2;
+}
+
+RunMemory RunMemoryOf(const ScenarioParams& scenario) {
+  RunMemory m;
+  m.log_rows = LogCapacity(scenario);
+  const std::uint64_t stride = (m.log_rows + SimLog::kBlockRows - 1) / SimLog::kBlockRows *
+                               SimLog::kBlockRows;  // SimLog::Reserve
+  m.log_bytes = stride * kLogColumnCount * sizeof(double);
+  // controller_ns_ (one double per inner tick) and Summarize's copy of it.
+  const std::uint64_t calls =
+      static_cast<std::uint64_t>(TotalSteps(scenario) / scenario.rates.inner_every() + 2);
+  m.other_bytes = calls * 2 * sizeof(double);
+  return m;
 }
 
 Simulation::Simulation(const ScenarioParams& scenario, Controller& controller)

@@ -41,3 +41,12 @@ if(TARGET rotorlab_test_plugin)
   add_dependencies(test_cli_plugin rotorlab_test_plugin rotorlab_test_plugin_old_version
                    rotorlab_no_entry)
 endif()
+
+# Issue 18 §5, §6, §8: --jobs's maximum and a thread that cannot start (ulimit -v), memory checked
+# before a run, SIGHUP, a stopped MPI rank and MPMD ranks with different arguments, a full and a
+# read-only file system (unshare -rm; skipped where the machine does not allow it).
+rotorlab_add_test(test_cli_reliability SOURCES reliability_cli_test.cc DEPS core LABELS integration
+                  TIMEOUT 300)
+target_compile_definitions(test_cli_reliability PRIVATE ROTORLAB_CLI="$<TARGET_FILE:rotorlab>"
+                                                        ROTORLAB_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+add_dependencies(test_cli_reliability rotorlab)
