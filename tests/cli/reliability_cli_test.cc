@@ -32,8 +32,16 @@ using rotorlab::cli_test::CountFiles;
 using rotorlab::cli_test::ReadFile;
 using rotorlab::cli_test::Result;
 
-// The finding's limit: 4 GB of address space, too little for 1000 thread stacks of 8 MB.
-constexpr const char* kUlimit = "ulimit -v 4000000";
+// The finding's limit: 4 GB of address space, too little for 1000 thread stacks of 8 MB (the
+// stack limit set too, since glibc's thread stacks take their size from it).
+constexpr const char* kUlimit = "ulimit -s 8192; ulimit -v 4000000";
+
+// AddressSanitizer reserves terabytes of shadow address space: no `ulimit -v` leaves it room.
+#if defined(__SANITIZE_ADDRESS__)
+#define SKIP_UNDER_ASAN() GTEST_SKIP() << "ulimit -v cannot be combined with AddressSanitizer"
+#else
+#define SKIP_UNDER_ASAN() static_cast<void>(0)
+#endif
 
 class ReliabilityCli : public rotorlab::cli_test::CliTest {
  protected:
@@ -105,6 +113,7 @@ TEST_F(ReliabilityCli, JobsAboveTheMaximumAreRefused) {
 // `running`, in run and sweep. Now: exit 1, one message naming the thread and --jobs, the manifest
 // `interrupted` with the true count of kept runs, and --resume finishes the experiment.
 TEST_F(ReliabilityCli, AThreadThatCannotStartEndsTheCommandWithExit1) {
+  SKIP_UNDER_ASAN();
   const fs::path exp = OneGroup(0.5);
   for (const std::string command : {"run", "sweep"}) {
     const fs::path out = dir_ / ("out-" + command);
@@ -136,6 +145,7 @@ TEST_F(ReliabilityCli, AThreadThatCannotStartEndsTheCommandWithExit1) {
 // with the bytes needed and the two keys that set them. (The limit is the address-space limit here,
 // so the test does not depend on the machine's memory.)
 TEST_F(ReliabilityCli, SimulateRefusesALogThatCannotFit) {
+  SKIP_UNDER_ASAN();
   const fs::path out = dir_ / "sim";
   const Result r = RunShell(std::string(kUlimit) + "; exec " + Cli() +
                                 " simulate s1-paper --set horizon_s=100000 --out " + out.string(),
@@ -159,6 +169,7 @@ TEST_F(ReliabilityCli, SimulateRefusesALogThatCannotFit) {
 // `run` holds one log per worker thread (never all of them, with or without --logs): --jobs
 // times the largest run's log is checked before anything is written, naming --jobs.
 TEST_F(ReliabilityCli, RunRefusesLogsThatCannotFitPerThread) {
+  SKIP_UNDER_ASAN();
   const fs::path exp = Small(1.0);
   const fs::path out = dir_ / "out";
   // 3000 s at 1 kHz: a 1.5 GB log per run, four at once.
@@ -177,6 +188,7 @@ TEST_F(ReliabilityCli, RunRefusesLogsThatCannotFitPerThread) {
 // Finding: an experiment of 300 x 300 labels x 100 seeds allocated its 9 million resolved runs and
 // died in std::bad_alloc without naming anything. Now the reader refuses it before expanding.
 TEST_F(ReliabilityCli, AnExperimentOfTooManyRunsIsRefused) {
+  SKIP_UNDER_ASAN();
   std::string yaml = "name: huge\nseeds: {first: 1, count: 100}\nbaseline: c0\nscenarios:\n";
   for (int i = 0; i < 300; ++i) yaml += fmt::format("  - {{builtin: s7-step, label: s{}}}\n", i);
   yaml += "controllers:\n";
@@ -380,7 +392,7 @@ std::vector<std::pair<int, pid_t>> RanksOf(pid_t parent) {
 // finished runs kept.
 TEST_F(MpiReliabilityCli, AStoppedRankEndsTheJobAfterTheTimeout) {
   const fs::path out = dir_ / "out";
-  const pid_t mpirun = StartSweep("out", "--mpi-timeout 3", 4);
+  const pid_t mpirun = StartSweep("out", "--mpi-timeout 5", 4);
   ASSERT_NE(mpirun, 0) << ReadFile(dir_ / "out-stderr.txt");
   pid_t rank1 = 0;
   for (const auto& [rank, pid] : RanksOf(mpirun)) {
@@ -400,7 +412,7 @@ TEST_F(MpiReliabilityCli, AStoppedRankEndsTheJobAfterTheTimeout) {
   ASSERT_TRUE(WIFEXITED(*status)) << "mpirun killed by signal " << WTERMSIG(*status);
   EXPECT_EQ(WEXITSTATUS(*status), 1) << err;
   EXPECT_NE(err.find("rank 1: silent for"), std::string::npos) << err;
-  EXPECT_NE(err.find("--mpi-timeout 3"), std::string::npos) << err;
+  EXPECT_NE(err.find("--mpi-timeout 5"), std::string::npos) << err;
   EXPECT_EQ(Manifest(out)["status"], "failed");
   EXPECT_GE(CountFiles(out / "runs", "result.json"), 4);
   EXPECT_EQ(KeptCount(err), CountFiles(out / "runs", "result.json")) << err;

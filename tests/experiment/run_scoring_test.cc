@@ -279,6 +279,9 @@ TEST(Runner, RefusesMoreThanTheMaximumOfJobs) {
 // joinable. Now the started threads finish their runs, every finished run reaches the callback,
 // and RunPlan throws ThreadStartError.
 TEST(Runner, AThreadThatCannotStartStopsThePoolWithoutTerminate) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "an address-space limit cannot be combined with AddressSanitizer";
+#endif
   ExperimentPlan plan;
   plan.name = "many";
   ScenarioParams base;
