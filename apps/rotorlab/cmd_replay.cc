@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.h"
 #include "commands.h"
 #include "rotorlab/config/command_reader.h"
 #include "rotorlab/config/scenario_reader.h"
@@ -51,6 +52,12 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
       return;
     }
 
+    // As in simulate: a log that cannot fit is refused before anything is allocated or written.
+    if (const std::string shortfall = RunMemoryShortfall(scenario, 1); !shortfall.empty()) {
+      fmt::print(stderr, "rotorlab replay: {}: {}\n", opt->scenario, shortfall);
+      exit_code = kExitBadInput;
+      return;
+    }
     SimLog log;
     const SimResult result = Replay(scenario, commands, log);
     try {

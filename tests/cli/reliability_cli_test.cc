@@ -159,6 +159,16 @@ TEST_F(ReliabilityCli, SimulateRefusesALogThatCannotFit) {
   EXPECT_NE(r.err.find("ulimit -v"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+  // replay holds the same log: refused the same way.
+  const fs::path commands =
+      Write("commands.csv", "t,cmd1,cmd2,cmd3,cmd4\n0,400,400,400,400\n100000,400,400,400,400\n");
+  const Result rp =
+      RunShell(std::string(kUlimit) + "; exec " + Cli() + " replay s1-paper --commands " +
+                   commands.string() + " --set horizon_s=100000 --out " + out.string(),
+               "replay");
+  EXPECT_EQ(rp.exit_code, 2) << rp.err;
+  EXPECT_NE(rp.err.find("rotorlab replay: s1-paper: the run needs"), std::string::npos) << rp.err;
+  EXPECT_FALSE(fs::exists(out));
   // A horizon that fits runs as before under the same limit.
   const Result ok = RunShell(std::string(kUlimit) + "; exec " + Cli() +
                                  " simulate s7-step --set horizon_s=20 --out " + out.string(),
