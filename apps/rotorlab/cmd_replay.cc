@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.h"
 #include "commands.h"
 #include "rotorlab/config/command_reader.h"
 #include "rotorlab/config/scenario_reader.h"
@@ -52,6 +53,12 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
       return;
     }
 
+    // As in simulate: a log that cannot fit is refused before anything is allocated or written.
+    if (const std::string shortfall = RunMemoryShortfall(scenario, 1); !shortfall.empty()) {
+      fmt::print(stderr, "rotorlab replay: {}: {}\n", opt->scenario, shortfall);
+      exit_code = kExitBadInput;
+      return;
+    }
     // The folder first, so that a refused one costs no simulation (io/output_folder.h).
     std::unique_ptr<io::OutputFolder> folder;
     try {
