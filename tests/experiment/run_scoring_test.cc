@@ -288,9 +288,7 @@ TEST(Runner, AThreadThatCannotStartStopsThePoolWithoutTerminate) {
   plan.groups.push_back({"s", "pd"});
   for (std::uint64_t seed = 1; seed <= 400; ++seed) {
     plan.seeds.push_back(seed);
-    RunSpec run{plan.runs.size(), "s", "pd", seed, base};
-    run.params.seed = seed;
-    plan.runs.push_back(run);
+    AddRun(plan, "s", "pd", base, seed);
   }
   const pid_t child = fork();
   ASSERT_GE(child, 0);
