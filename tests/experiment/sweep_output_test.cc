@@ -137,7 +137,7 @@ TEST(SweepPlanJson, ReadsBackWhatMergeNeeds) {
     EXPECT_EQ(b.index, i);
     EXPECT_EQ(b.scenario, a.scenario);
     EXPECT_EQ(b.controller, a.controller);
-    EXPECT_EQ(b.seed, a.seed);
+    EXPECT_EQ(b.seed(), a.seed());
     EXPECT_EQ(b.grid_point, a.grid_point);
     EXPECT_EQ(b.params.paper_mode, a.params.paper_mode) << i;
   }
