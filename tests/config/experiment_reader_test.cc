@@ -121,7 +121,7 @@ TEST(ExperimentReader, RunsAreGroupMajorThenSeedInFileOrder) {
     EXPECT_EQ(run.scenario, expected[i / 3].first) << i;
     EXPECT_EQ(run.controller, expected[i / 3].second) << i;
     EXPECT_EQ(run.seed(), plan.seeds[i % 3]) << i;
-    EXPECT_EQ(run.params.seed, run.seed) << i;
+    EXPECT_EQ(run.params.seed, run.seed()) << i;
     EXPECT_EQ(std::string(ControllerName(run.params.controller)), run.controller) << i;
   }
 }
@@ -178,7 +178,7 @@ TEST(ExperimentReader, ExtraControllersJoinEveryStudy) {
   ASSERT_NE(run, plan.runs.end());
   EXPECT_EQ(DumpScenarioYaml(run->params),
             ResolvedText("s1-paper", {"controller={name: pd}", "controller.position_kp=[4, 4, 4]",
-                                      fmt::format("seed={}", run->seed)}));
+                                      fmt::format("seed={}", run->seed())}));
   // The same as naming them in the file: same runs, same hash.
   const std::string listed =
       "name: r\nseeds: [1, 2]\nstudies:\n"
@@ -698,7 +698,7 @@ TEST(ReproduceExperiment, LoadsWithTheStudiesOfTheSpec) {
   for (const RunSpec& run : plan.runs) {
     SCOPED_TRACE(fmt::format("{} x {} seed {}", run.scenario, run.controller, run.seed()));
     EXPECT_TRUE(run.params.Validate().empty());
-    EXPECT_EQ(run.params.seed, run.seed);
+    EXPECT_EQ(run.params.seed, run.seed());
     EXPECT_EQ(run.params.name, run.scenario);  // every study uses built-ins under their own name
   }
 }
