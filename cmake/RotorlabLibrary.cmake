@@ -51,6 +51,8 @@ install(TARGETS rotorlab_library EXPORT rotorlabTargets
 install(DIRECTORY rotorlab/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotorlab
         FILES_MATCHING PATTERN "*.h"
         PATTERN "yaml_text.h" EXCLUDE
+        PATTERN "yaml_document.h" EXCLUDE
+        PATTERN "read_text.h" EXCLUDE
         PATTERN "params_text.h" EXCLUDE)
 install(FILES ${PROJECT_BINARY_DIR}/generated/rotorlab/version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotorlab)

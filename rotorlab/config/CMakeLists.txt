@@ -51,7 +51,7 @@ configure_file(builtin.cc.in "${CMAKE_CURRENT_BINARY_DIR}/builtin.cc" @ONLY)
 
 rotorlab_add_module(config
   SOURCES command_reader.cc comparability.cc config_error.cc experiment_reader.cc param_docs.cc
-          scenario_reader.cc
+          scenario_reader.cc yaml_document.cc
           scenario_writer.cc
           "${CMAKE_CURRENT_BINARY_DIR}/builtin.cc"
   DEPS core dynamics trajectory disturbance control sim experiment optim

@@ -105,8 +105,10 @@ RotorCommandSchedule ParseRotorCommands(std::string_view text, std::string_view 
     for (std::size_t c = 0; c < kColumns.size(); ++c) {
       const std::string_view field = fields[index[c]];
       const std::optional<double> v = ParseDouble(field);
-      if (!v) fail(line_no, kColumns[c], fmt::format("expected a number, got '{}'", field));
-      if (!std::isfinite(*v)) fail(line_no, kColumns[c], fmt::format("{} must be finite", field));
+      if (!v)
+        fail(line_no, kColumns[c], fmt::format("expected a number, got '{}'", EchoValue(field)));
+      if (!std::isfinite(*v))
+        fail(line_no, kColumns[c], fmt::format("{} must be finite", EchoValue(field)));
       values[c] = *v;
     }
     if (!out.t_s.empty() && !(values[0] > out.t_s.back())) {
@@ -139,7 +141,9 @@ RotorCommandSchedule ParseRotorCommands(std::string_view text, std::string_view 
 }
 
 RotorCommandSchedule LoadRotorCommands(const std::filesystem::path& path, double horizon_s) {
-  return ParseRotorCommands(config_internal::ReadTextFile(path), path.string(), horizon_s);
+  return ParseRotorCommands(
+      config_internal::ReadTextFile(path, config_internal::kMaxCommandFileBytes), path.string(),
+      horizon_s);
 }
 
 }  // namespace rotorlab

@@ -7,11 +7,21 @@
 // FILE is "--set" for a problem in a command-line override. KEY is the dotted path of the offending
 // key, with list indices in brackets ("disturbances[1].start_s", "airframe.inertia_kgm2[0]").
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rotorlab {
+
+// The most characters of a user's value that a message echoes (docs/scenario-format.md "Limits").
+inline constexpr std::size_t kMaxEchoChars = 80;
+
+// A value as a message echoes it: control characters escaped (\n, \t, \xNN) so the message stays
+// one line, and cut after kMaxEchoChars characters with "... (N bytes)" so a 200-MB value or a
+// file read by mistake is not copied into the terminal.
+std::string EchoValue(std::string_view text);
 
 class ConfigError : public std::runtime_error {
  public:

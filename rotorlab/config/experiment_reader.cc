@@ -24,7 +24,9 @@
 
 #include "rotorlab/config/builtin.h"
 #include "rotorlab/config/comparability.h"
+#include "rotorlab/config/read_text.h"
 #include "rotorlab/config/scenario_reader.h"
+#include "rotorlab/config/yaml_document.h"
 #include "rotorlab/config/yaml_text.h"
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/core/fnv1a.h"
@@ -149,11 +151,7 @@ struct ControllerDef {
   }
 };
 
-struct Entry {
-  std::string name;
-  YAML::Node key;
-  YAML::Node value;
-};
+using Entry = config_internal::MapEntry;
 
 class ExperimentReader {
  public:
@@ -224,8 +222,8 @@ class ExperimentReader {
           }
         }
         Fail(Origin{LineOf(e->value), "baseline"},
-             fmt::format("'{}' is not a controller label of this experiment; labels: {}", baseline,
-                         JoinNames(labels)));
+             fmt::format("'{}' is not a controller label of this experiment; labels: {}",
+                         EchoValue(baseline), JoinNames(labels)));
       }
       plan_.baseline = baseline;
     }
@@ -259,28 +257,20 @@ class ExperimentReader {
 
   // ---- YAML structure ----
 
-  // The entries of a mapping in file order; every key must be one of `valid`, and unique
-  // (yaml-cpp keeps duplicates; silently taking one would hide a typo).
+  // The entries of a mapping in file order (config_internal::MapEntries: plain, unique keys);
+  // every key must be one of `valid`.
   std::vector<Entry> MapEntries(const YAML::Node& map, const std::string& path,
                                 std::span<const std::string_view> valid,
                                 std::string_view what) const {
-    std::vector<Entry> out;
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      if (!it->first.IsScalar()) {
-        Fail(it->first, path, fmt::format("keys must be plain names, got {}", Describe(it->first)));
+    std::vector<Entry> out = config_internal::MapEntries(
+        map, path, [&](const YAML::Node& at, const std::string& key, std::string reason) {
+          return ConfigError(source_, LineOf(at), key, std::move(reason));
+        });
+    for (const Entry& e : out) {
+      if (std::find(valid.begin(), valid.end(), e.name) == valid.end()) {
+        Fail(e.key, JoinKey(path, e.name),
+             fmt::format("unknown key; valid keys {}: {}", what, JoinNames(valid)));
       }
-      const std::string& name = it->first.Scalar();
-      const std::string key = JoinKey(path, name);
-      if (std::find(valid.begin(), valid.end(), name) == valid.end()) {
-        Fail(it->first, key, fmt::format("unknown key; valid keys {}: {}", what, JoinNames(valid)));
-      }
-      for (const Entry& seen : out) {
-        if (seen.name == name) {
-          Fail(it->first, key,
-               fmt::format("duplicate key (first given on line {})", LineOf(seen.key)));
-        }
-      }
-      out.push_back(Entry{name, it->first, it->second});
     }
     return out;
   }
@@ -312,26 +302,31 @@ class ExperimentReader {
       Fail(node, key,
            fmt::format("{} '{}' must be letters, digits, '.', '_' or '-', starting with a letter "
                        "or digit",
-                       what, label));
+                       what, EchoValue(label)));
     }
     return label;
   }
 
-  // A positive integer: plain digits, not quoted (quoted text is never a number, as in scenarios).
+  // A positive integer: decimal digits only (no sign, hex or fraction), not quoted (quoted text is
+  // never a number, as in scenarios), at most 2^64-1.
   std::uint64_t ReadPositive(const YAML::Node& node, const std::string& key) const {
+    constexpr std::uint64_t kMax = std::numeric_limits<std::uint64_t>::max();
     if (!node.IsScalar()) {
       Fail(node, key, fmt::format("expected a positive integer, got {}", Describe(node)));
     }
-    std::string_view text = node.Scalar();
-    if (!text.empty() && text[0] == '+') text.remove_prefix(1);
+    const std::string_view text = node.Scalar();
     std::uint64_t value = 0;
+    const bool digits =
+        !text.empty() && text.find_first_not_of("0123456789") == std::string_view::npos;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    const bool negative = !text.empty() && text[0] == '-';
-    if (ec == std::errc::result_out_of_range) {
-      Fail(node, key, fmt::format("integer {} out of range", node.Scalar()));
+    if (digits && node.Tag() != "!" && ec == std::errc::result_out_of_range) {
+      Fail(node, key,
+           fmt::format("integer {} out of range [1, {}]", EchoValue(node.Scalar()), kMax));
     }
-    if (negative || node.Tag() == "!" || ec != std::errc{} || end != text.data() + text.size()) {
-      Fail(node, key, fmt::format("expected a positive integer, got {}", Describe(node)));
+    if (!digits || node.Tag() == "!" || ec != std::errc{} || end != text.data() + text.size()) {
+      Fail(node, key,
+           fmt::format("expected a positive decimal integer (1 to {}), got {}", kMax,
+                       Describe(node)));
     }
     if (value == 0) Fail(node, key, "must be a positive integer, got 0");
     return value;
@@ -395,12 +390,13 @@ class ExperimentReader {
       const std::size_t eq = text.find('=');
       if (eq == std::string::npos || eq == 0) {
         Fail(item, item_key,
-             fmt::format("'{}': expected dotted.key=value (e.g. horizon_s=60)", text));
+             fmt::format("'{}': expected dotted.key=value (e.g. horizon_s=60)", EchoValue(text)));
       }
       try {
-        YAML::Load(text.substr(eq + 1));
-      } catch (const YAML::Exception& e) {
-        Fail(item, item_key, fmt::format("'{}': YAML syntax error in the value: {}", text, e.msg));
+        config_internal::ParseOverrideValue(std::string_view(text).substr(eq + 1),
+                                            CanonicalOverrideKey(text.substr(0, eq)));
+      } catch (const ConfigError& e) {
+        Fail(item, item_key, fmt::format("'{}': {}", EchoValue(text), e.reason()));
       }
       out.push_back(Override{text, Origin{LineOf(item), item_key}, false});
     }
@@ -442,7 +438,7 @@ class ExperimentReader {
         Fail(node, key,
              fmt::format("unknown built-in scenario '{}'; built-in scenarios: {} (or give "
                          "{{file: PATH}})",
-                         name, BuiltinScenarioList()));
+                         EchoValue(name), BuiltinScenarioList()));
       }
       def.label = name;
       def.ref = name;
@@ -461,7 +457,7 @@ class ExperimentReader {
         def.ref_origin = Origin{LineOf(builtin->value), bkey};
         if (FindBuiltinScenario(def.ref) == nullptr) {
           Fail(def.ref_origin, fmt::format("unknown built-in scenario '{}'; built-in scenarios: {}",
-                                           def.ref, BuiltinScenarioList()));
+                                           EchoValue(def.ref), BuiltinScenarioList()));
         }
         def.label = def.ref;
       } else {
@@ -479,7 +475,7 @@ class ExperimentReader {
         Fail(node, key,
              fmt::format("'{}' does not make a label (letters, digits, '.', '_', '-'); give a "
                          "'label'",
-                         def.label));
+                         EchoValue(def.label)));
       }
       if (const Entry* e = FindEntry(entries, "set"))
         def.set = ReadSet(e->value, JoinKey(key, "set"));
@@ -517,7 +513,8 @@ class ExperimentReader {
       if (FindController(name) == nullptr) {
         if (controllers_.contains(name)) return name;  // a label an earlier entry defined
         Fail(node, key,
-             fmt::format("unknown controller '{}'; valid names: {}", name, ControllerList()));
+             fmt::format("unknown controller '{}'; valid names: {}", EchoValue(name),
+                         ControllerList()));
       }
       def.label = name;
       def.controller = name;
@@ -538,7 +535,8 @@ class ExperimentReader {
         const std::string name = ReadString(e->value, ckey);
         if (FindController(name) == nullptr) {
           Fail(e->value, ckey,
-               fmt::format("unknown controller '{}'; valid names: {}", name, ControllerList()));
+               fmt::format("unknown controller '{}'; valid names: {}", EchoValue(name),
+                           ControllerList()));
         }
         def.controller = name;
         def.controller_origin = Origin{LineOf(e->value), ckey};
@@ -570,27 +568,12 @@ class ExperimentReader {
     if (text.empty()) Fail(file_value, fkey, "must not be empty");
     const std::string path = (base_dir_ / text).lexically_normal().string();
     const Origin where{LineOf(file_value), fkey};
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-      Fail(where, fmt::format("cannot read controller file '{}': {}", path, std::strerror(errno)));
+    std::string content;
+    if (const std::optional<std::string> why =
+            config_internal::TryReadTextFile(path, config_internal::kMaxYamlFileBytes, content)) {
+      Fail(where, fmt::format("cannot read controller file '{}': {}", path, *why));
     }
-    std::stringstream content;
-    content << in.rdbuf();
-    std::vector<YAML::Node> documents;
-    try {
-      documents = YAML::LoadAll(content.str());
-    } catch (const YAML::ParserException& e) {
-      throw ConfigError(path, e.mark.is_null() ? 0 : e.mark.line + 1, "",
-                        fmt::format("YAML syntax error: {}", e.msg));
-    }
-    if (documents.empty() || (documents.size() == 1 && documents[0].IsNull())) {
-      throw ConfigError(path, 0, "", "empty controller file");
-    }
-    if (documents.size() > 1) {
-      throw ConfigError(path, LineOf(documents[1]), "",
-                        "more than one YAML document (one controller per file)");
-    }
-    const YAML::Node& root = documents[0];
+    const YAML::Node root = config_internal::LoadYamlDocument(content, path, "controller").root;
     if (!root.IsMap()) {
       throw ConfigError(path, LineOf(root), "",
                         fmt::format("expected a mapping with 'label', 'controller' and 'set', "
@@ -609,7 +592,8 @@ class ExperimentReader {
       const std::string name = ReadString(e->value, "controller");
       if (FindController(name) == nullptr) {
         Fail(e->value, "controller",
-             fmt::format("unknown controller '{}'; valid names: {}", name, ControllerList()));
+             fmt::format("unknown controller '{}'; valid names: {}", EchoValue(name),
+                         ControllerList()));
       }
       def.controller = name;
       def.controller_origin = where;
@@ -809,8 +793,8 @@ class ExperimentReader {
       const auto pos = std::find(controllers.begin(), controllers.end(), label);
       if (pos == controllers.end()) {
         Fail(it->first, lkey,
-             fmt::format("'{}' is not a controller of this study; controllers: {}", label,
-                         JoinNames(controllers)));
+             fmt::format("'{}' is not a controller of this study; controllers: {}",
+                         EchoValue(label), JoinNames(controllers)));
       }
       auto& slot = by_controller[static_cast<std::size_t>(pos - controllers.begin())];
       if (slot) Fail(it->first, lkey, fmt::format("cell '{}' is given twice", label));
@@ -827,7 +811,7 @@ class ExperimentReader {
         const auto l = std::find(valid.begin(), valid.end(), level);
         if (l == valid.end()) {
           Fail(levels[f], IndexKey(lkey, f),
-               fmt::format("unknown level '{}' of factor '{}'; levels: {}", level,
+               fmt::format("unknown level '{}' of factor '{}'; levels: {}", EchoValue(level),
                            design.factors[f].name, JoinNames(valid)));
         }
         index.push_back(static_cast<std::size_t>(l - valid.begin()));
@@ -871,8 +855,8 @@ class ExperimentReader {
         const std::string label = ReadString(entry->value, k);
         if (std::find(controllers.begin(), controllers.end(), label) == controllers.end()) {
           Fail(entry->value, k,
-               fmt::format("'{}' is not a controller of this study; controllers: {}", label,
-                           JoinNames(controllers)));
+               fmt::format("'{}' is not a controller of this study; controllers: {}",
+                           EchoValue(label), JoinNames(controllers)));
         }
         *slot = label;
       }
@@ -912,7 +896,8 @@ class ExperimentReader {
         std::vector<std::string> names;
         for (const MinimizerInfo& m : MinimizerMethods()) names.emplace_back(m.name);
         Fail(e->value, JoinKey(key, "method"),
-             fmt::format("unknown method '{}'; valid methods: {}", t.method, JoinNames(names)));
+             fmt::format("unknown method '{}'; valid methods: {}", EchoValue(t.method),
+                         JoinNames(names)));
       }
     }
     const Entry* budget = FindEntry(entries, "budget");
@@ -938,8 +923,8 @@ class ExperimentReader {
       const std::string lkey = JoinKey(pkey, label);
       if (std::find(controllers.begin(), controllers.end(), label) == controllers.end()) {
         Fail(it->first, lkey,
-             fmt::format("'{}' is not a controller of this study; controllers: {}", label,
-                         JoinNames(controllers)));
+             fmt::format("'{}' is not a controller of this study; controllers: {}",
+                         EchoValue(label), JoinNames(controllers)));
       }
       for (const TunedController& seen : t.controllers) {
         if (seen.label == label) Fail(it->first, lkey, "listed twice");
@@ -1108,16 +1093,11 @@ class ExperimentReader {
     }
     auto [it, added] = texts_.try_emplace(def.ref);
     if (added) {
-      std::ifstream in(def.ref, std::ios::binary);
-      if (!in) {
-        const int error = errno;
+      if (const std::optional<std::string> why = config_internal::TryReadTextFile(
+              def.ref, config_internal::kMaxYamlFileBytes, it->second)) {
         texts_.erase(it);
-        Fail(def.ref_origin,
-             fmt::format("cannot read scenario file '{}': {}", def.ref, std::strerror(error)));
+        Fail(def.ref_origin, fmt::format("cannot read scenario file '{}': {}", def.ref, *why));
       }
-      std::stringstream text;
-      text << in.rdbuf();
-      it->second = text.str();
     }
     return it->second;
   }
@@ -1214,23 +1194,7 @@ ExperimentDefinition ParseExperimentDefinition(std::string_view yaml_text,
                                                const std::filesystem::path& base_dir,
                                                const ExperimentLoadOptions& options) {
   const std::string source(source_name);
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(std::string(yaml_text));
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(source, e.mark.is_null() ? 0 : e.mark.line + 1, "",
-                      fmt::format("YAML syntax error: {}", e.msg));
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(source, 0, "", fmt::format("YAML error: {}", e.msg));
-  }
-  if (documents.empty() || (documents.size() == 1 && documents[0].IsNull())) {
-    throw ConfigError(source, 0, "", "empty experiment file");
-  }
-  if (documents.size() > 1) {
-    throw ConfigError(source, LineOf(documents[1]), "",
-                      "more than one YAML document (one experiment per file)");
-  }
-  const YAML::Node& root = documents[0];
+  const YAML::Node root = config_internal::LoadYamlDocument(yaml_text, source, "experiment").root;
   if (!root.IsMap()) {
     throw ConfigError(
         source, LineOf(root), "",
@@ -1259,16 +1223,10 @@ ExperimentPlan ParseExperiment(std::string_view yaml_text, std::string_view sour
 ExperimentDefinition LoadExperimentDefinition(const std::filesystem::path& path,
                                               const ExperimentLoadOptions& options) {
   const std::string source = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw ConfigError(source, 0, "", fmt::format("cannot read: {}", std::strerror(errno)));
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ConfigError(source, 0, "", "cannot read: I/O error");
+  const std::string text = config_internal::ReadTextFile(path);
   const std::filesystem::path dir = path.parent_path();
-  return ParseExperimentDefinition(text.str(), source,
-                                   dir.empty() ? std::filesystem::path(".") : dir, options);
+  return ParseExperimentDefinition(text, source, dir.empty() ? std::filesystem::path(".") : dir,
+                                   options);
 }
 
 ExperimentPlan LoadExperimentFile(const std::filesystem::path& path,

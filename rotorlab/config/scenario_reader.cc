@@ -30,8 +30,10 @@
 #include "rotorlab/config/builtin.h"
 #include "rotorlab/config/config_error.h"
 #include "rotorlab/config/read_text.h"
+#include "rotorlab/config/yaml_document.h"
 #include "rotorlab/config/yaml_text.h"
 #include "rotorlab/control/controller_registry.h"
+#include "rotorlab/core/override_key.h"
 #include "rotorlab/core/params.h"
 
 namespace rotorlab {
@@ -42,6 +44,7 @@ using config_internal::IndexKey;
 using config_internal::IsUnder;
 using config_internal::JoinKey;
 using config_internal::JoinNames;
+using config_internal::MapEntry;
 
 constexpr std::string_view kOverrideSource = "--set";
 
@@ -98,7 +101,7 @@ struct Location {
   int line = 0;
 };
 
-using Entries = std::vector<std::pair<std::string, YAML::Node>>;
+using Entries = std::vector<MapEntry>;
 
 class Reader {
  public:
@@ -115,9 +118,13 @@ class Reader {
     return {IsOverridden(key) ? std::string(kOverrideSource) : source_, 0};
   }
 
-  [[noreturn]] void Fail(std::string_view key, std::string reason) const {
+  ConfigError Error(std::string_view key, std::string reason) const {
     Location loc = Where(key);
-    throw ConfigError(std::move(loc.file), loc.line, std::string(key), std::move(reason));
+    return ConfigError(std::move(loc.file), loc.line, std::string(key), std::move(reason));
+  }
+
+  [[noreturn]] void Fail(std::string_view key, std::string reason) const {
+    throw Error(key, std::move(reason));
   }
 
   void Record(const std::string& key, const YAML::Mark& mark) {
@@ -128,28 +135,15 @@ class Reader {
     }
   }
 
-  // The entries of a mapping in file order, with each key's line recorded. Keys must be plain
-  // scalars and unique (yaml-cpp keeps duplicates; silently taking one would hide a typo).
+  // The entries of a mapping in file order (config_internal::MapEntries: plain, unique keys), with
+  // each key's line recorded.
   Entries MapEntries(const YAML::Node& map, const std::string& path) {
-    Entries out;
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      if (!it->first.IsScalar()) {
-        Fail(path, fmt::format("keys must be plain names, got {}", Describe(it->first)));
-      }
-      const std::string& name = it->first.Scalar();
-      const std::string key = JoinKey(path, name);
-      for (const auto& [seen, value] : out) {
-        if (seen == name) {
-          const int first_line = Where(key).line;
-          Record(key, it->first.Mark());
-          Fail(key, first_line > 0
-                        ? fmt::format("duplicate key (first given on line {})", first_line)
-                        : std::string("duplicate key"));
-        }
-      }
-      Record(key, it->first.Mark());
-      out.emplace_back(name, it->second);
-    }
+    Entries out = config_internal::MapEntries(
+        map, path, [&](const YAML::Node& at, const std::string& key, std::string reason) {
+          if (!key.empty()) Record(key, at.Mark());
+          return Error(key, std::move(reason));
+        });
+    for (const MapEntry& e : out) Record(JoinKey(path, e.name), e.key.Mark());
     return out;
   }
 
@@ -162,7 +156,7 @@ class Reader {
   // that key. `reserved` keys (the section's type/preset/name selector) were handled by the caller.
   void ReadFields(const Entries& entries, const std::string& path, const ParamSchema& schema,
                   void* object, std::string_view reserved, std::string_view what) {
-    for (const auto& [name, value] : entries) {
+    for (const auto& [name, key_node, value] : entries) {
       if (name == reserved) continue;
       const ParamField* field = schema.Find(name);
       if (field == nullptr) {
@@ -238,7 +232,8 @@ class Reader {
         }
         std::vector<std::string_view> names;
         for (const EnumOption& option : f.options) names.push_back(option.name);
-        Fail(key, fmt::format("unknown value '{}'; valid values: {}", text, JoinNames(names)));
+        Fail(key, fmt::format("unknown value '{}'; valid values: {}", EchoValue(text),
+                              JoinNames(names)));
       }
       case ParamType::kSection:
         ReadFields(RequireMap(node, key, "a mapping"), key, *f.section, f.address(object), {},
@@ -279,7 +274,7 @@ class Reader {
     const Entries entries = RequireMap(node, key, "a preset name or a mapping");
     std::string preset = f.presets().front().name;
     std::string preset_key = key;
-    for (const auto& [name, value] : entries) {
+    for (const auto& [name, key_node, value] : entries) {
       if (name == f.selector) {
         preset_key = JoinKey(key, name);
         preset = ScalarText(value, preset_key, "a preset name");
@@ -294,8 +289,8 @@ class Reader {
     if (f.apply_preset(object, name)) return;
     std::vector<std::string> names;
     for (const PresetOption& p : f.presets()) names.push_back(p.name);
-    Fail(key,
-         fmt::format("unknown {} preset '{}'; valid presets: {}", f.key, name, JoinNames(names)));
+    Fail(key, fmt::format("unknown {} preset '{}'; valid presets: {}", f.key, EchoValue(name),
+                          JoinNames(names)));
   }
 
   // A registered kind: `controller: pd` (where the role allows it) or a mapping with the
@@ -318,10 +313,10 @@ class Reader {
     const bool by_type = f.selector == "type";
     if (kind == nullptr) {
       Fail(node.IsScalar() ? key : JoinKey(key, f.selector),
-           by_type
-               ? fmt::format("unknown {} type '{}'; valid types: {}", role, name,
-                             registry.NameList())
-               : fmt::format("unknown {} '{}'; valid names: {}", role, name, registry.NameList()));
+           by_type ? fmt::format("unknown {} type '{}'; valid types: {}", role, EchoValue(name),
+                                 registry.NameList())
+                   : fmt::format("unknown {} '{}'; valid names: {}", role, EchoValue(name),
+                                 registry.NameList()));
     }
     ParamsValue value(*kind);
     const std::string what = by_type ? fmt::format("for a {} {}", kind->name, role)
@@ -335,17 +330,27 @@ class Reader {
   template <class T>
   T ReadInteger(const YAML::Node& node, const std::string& key) {
     const std::string text = ScalarText(node, key, "an integer");
+    constexpr T kMin = std::numeric_limits<T>::min();
+    constexpr T kMax = std::numeric_limits<T>::max();
     std::string_view digits = text;
-    if (!digits.empty() && digits[0] == '+') digits.remove_prefix(1);
-    const bool negative = !digits.empty() && digits[0] == '-';
-    if (negative && std::is_unsigned_v<T>) {
-      Fail(key, fmt::format("must be a non-negative integer, got {}", text));
+    // An unsigned key (a seed) takes decimal digits only: no sign, as for --seed.
+    if constexpr (std::is_unsigned_v<T>) {
+      if (!digits.empty() && digits[0] == '-') {
+        Fail(key, fmt::format("must be a non-negative integer, got {} (valid: {} to {})",
+                              EchoValue(text), kMin, kMax));
+      }
+      if (IsQuoted(node) || digits.empty() ||
+          digits.find_first_not_of("0123456789") != std::string_view::npos) {
+        Fail(key, fmt::format("expected a decimal integer from {} to {}, got {}", kMin, kMax,
+                              Describe(node)));
+      }
+    } else if (!digits.empty() && digits[0] == '+') {
+      digits.remove_prefix(1);
     }
     T value{};
     const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
     if (ec == std::errc::result_out_of_range) {
-      Fail(key, fmt::format("integer {} out of range [{}, {}]", text, std::numeric_limits<T>::min(),
-                            std::numeric_limits<T>::max()));
+      Fail(key, fmt::format("integer {} out of range [{}, {}]", EchoValue(text), kMin, kMax));
     }
     if (ec != std::errc{} || end != digits.data() + digits.size() || IsQuoted(node)) {
       Fail(key, fmt::format("expected an integer, got {}", Describe(node)));
@@ -386,7 +391,9 @@ class Reader {
   double ReadNumber(const YAML::Node& node, const std::string& key) {
     const std::string text = ScalarText(node, key, "a number");
     const NumberText kind = IsQuoted(node) ? NumberText::kNotANumber : ClassifyNumber(text);
-    if (kind == NumberText::kNonFinite) Fail(key, fmt::format("{} must be finite", text));
+    if (kind == NumberText::kNonFinite) {
+      Fail(key, fmt::format("{} must be finite", EchoValue(text)));
+    }
     if (kind == NumberText::kNotANumber) {
       Fail(key, fmt::format("expected a number, got {}", Describe(node)));
     }
@@ -397,7 +404,7 @@ class Reader {
     if (ec == std::errc::result_out_of_range) {
       // from_chars also reports underflow as out of range; only overflow is an error.
       if (std::abs(std::strtod(text.c_str(), nullptr)) > 1.0) {
-        Fail(key, fmt::format("{} must be finite (it overflows a double)", text));
+        Fail(key, fmt::format("{} must be finite (it overflows a double)", EchoValue(text)));
       }
       value = std::strtod(text.c_str(), nullptr);
     } else if (ec != std::errc{} || end != digits.data() + digits.size()) {
@@ -409,7 +416,7 @@ class Reader {
   // The required selector key of a section ("type", "name").
   std::string SelectorText(const Entries& entries, const std::string& key,
                            std::string_view selector) {
-    for (const auto& [name, value] : entries) {
+    for (const auto& [name, key_node, value] : entries) {
       if (name == selector) return ScalarText(value, JoinKey(key, name), "a name");
     }
     Fail(key, fmt::format("missing required key '{}'", selector));
@@ -423,43 +430,12 @@ class Reader {
 // ---- overrides ----
 
 struct OverridePath {
-  std::vector<std::variant<std::string, std::size_t>> parts;
+  std::vector<OverrideKeyPart> parts;
   std::string canonical;  // "disturbances[0].start_s"
 };
 
 [[noreturn]] void FailOverride(std::string_view key, std::string reason) {
   throw ConfigError(std::string(kOverrideSource), 0, std::string(key), std::move(reason));
-}
-
-// "a.b.0.c" or "a.b[0].c".
-OverridePath ParseOverrideKey(std::string_view key) {
-  OverridePath path;
-  std::string normalized(key);
-  for (char& c : normalized) {
-    if (c == '[') c = '.';
-  }
-  std::string_view rest = normalized;
-  while (true) {
-    const std::size_t dot = rest.find('.');
-    std::string_view part = rest.substr(0, dot);
-    if (!part.empty() && part.back() == ']') part.remove_suffix(1);
-    if (part.empty() || part.find(']') != std::string_view::npos) {
-      FailOverride(key, "malformed key (expected dotted.key=value, e.g. airframe.mass_kg=3)");
-    }
-    if (std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; })) {
-      std::size_t index = 0;
-      const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), index);
-      if (ec != std::errc{} || end != part.data() + part.size()) FailOverride(key, "bad index");
-      path.parts.emplace_back(index);
-      path.canonical = IndexKey(path.canonical, index);
-    } else {
-      path.parts.emplace_back(std::string(part));
-      path.canonical = JoinKey(path.canonical, part);
-    }
-    if (dot == std::string_view::npos) break;
-    rest = rest.substr(dot + 1);
-  }
-  return path;
 }
 
 // The sections that accept a scalar shorthand (`airframe: paper`, `controller: pd`), and the key
@@ -486,21 +462,41 @@ bool HasKey(const YAML::Node& map, const std::string& name) {
   return false;
 }
 
+// An override must not write into a node that a YAML alias shares (it would change every place
+// the alias puts it): refused, naming the anchor's and the alias's lines.
+void CheckNotShared(const std::string& canonical,
+                    const std::vector<config_internal::SharedNode>& shared,
+                    const std::string& source) {
+  for (const config_internal::SharedNode& node : shared) {
+    if (!IsUnder(canonical, node.key)) continue;
+    const std::string where =
+        node.line == node.anchor_line
+            ? fmt::format("anchored on line {} of {}", node.line, source)
+            : fmt::format("an alias on line {} of {} to the anchor on line {}", node.line, source,
+                          node.anchor_line);
+    FailOverride(canonical,
+                 fmt::format("'{}' is shared through a YAML alias ({}); --set would change every "
+                             "copy: write the value out in the file instead of the alias",
+                             node.key.empty() ? std::string("the top level") : node.key, where));
+  }
+}
+
 // Applies one "key=value" to the tree; returns the canonical key it set.
-std::string ApplyOverride(YAML::Node& root, std::string_view spec) {
+std::string ApplyOverride(YAML::Node& root, std::string_view spec,
+                          const std::vector<config_internal::SharedNode>& shared,
+                          const std::string& source) {
   const std::size_t eq = spec.find('=');
   if (eq == std::string_view::npos) {
     FailOverride(spec, "expected dotted.key=value (e.g. airframe.mass_kg=3)");
   }
   const std::string_view key_text = spec.substr(0, eq);
-  const std::string value_text(spec.substr(eq + 1));
-  const OverridePath path = ParseOverrideKey(key_text);
-  YAML::Node value;
-  try {
-    value = YAML::Load(value_text);
-  } catch (const YAML::Exception& e) {
-    FailOverride(path.canonical, fmt::format("YAML syntax error in the value: {}", e.msg));
+  const std::optional<std::vector<OverrideKeyPart>> parts = ParseOverrideKey(key_text);
+  if (!parts) {
+    FailOverride(key_text, "malformed key (expected dotted.key=value, e.g. airframe.mass_kg=3)");
   }
+  const OverridePath path{*parts, JoinOverrideKey(*parts)};
+  CheckNotShared(path.canonical, shared, source);
+  const YAML::Node value = config_internal::ParseOverrideValue(spec.substr(eq + 1), path.canonical);
 
   // yaml-cpp nodes are references: `cur.reset(child)` moves the cursor, `cur = x` would overwrite
   // the node it points at.
@@ -564,7 +560,8 @@ std::string ApplyOverride(YAML::Node& root, std::string_view spec) {
 std::string IssueReason(const ValidationIssue& issue) {
   if (issue.value.empty()) return issue.reason;
   const bool list = issue.value.find(',') != std::string::npos;
-  const std::string value = list ? fmt::format("[{}]", issue.value) : issue.value;
+  const std::string value =
+      list ? fmt::format("[{}]", EchoValue(issue.value)) : EchoValue(issue.value);
   if (issue.reason.starts_with("must")) return fmt::format("{} {}", value, issue.reason);
   return fmt::format("{}: {}", value, issue.reason);
 }
@@ -592,30 +589,18 @@ ScenarioParams Convert(const YAML::Node& root, const std::string& source,
 ScenarioParams ParseScenario(std::string_view yaml_text, std::string_view source_name,
                              const std::vector<std::string>& overrides) {
   const std::string source(source_name);
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(std::string(yaml_text));
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(source, e.mark.is_null() ? 0 : e.mark.line + 1, "",
-                      "YAML syntax error: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(source, 0, "", "YAML error: " + e.msg);
-  }
-  if (documents.empty() || (documents.size() == 1 && documents[0].IsNull())) {
-    throw ConfigError(source, 0, "", "empty scenario file");
-  }
-  if (documents.size() > 1) {
-    throw ConfigError(source, config_internal::LineOf(documents[1]), "",
-                      "more than one YAML document (one scenario per file)");
-  }
-  YAML::Node root = documents[0];
+  config_internal::YamlDocument document =
+      config_internal::LoadYamlDocument(yaml_text, source, "scenario");
+  YAML::Node root = document.root;
   if (!root.IsMap()) {
     throw ConfigError(
         source, root.Mark().line + 1, "",
         fmt::format("the top level must be a mapping of keys, got {}", Describe(root)));
   }
   std::vector<std::string> overridden;
-  for (const auto& spec : overrides) overridden.push_back(ApplyOverride(root, spec));
+  for (const auto& spec : overrides) {
+    overridden.push_back(ApplyOverride(root, spec, document.shared, source));
+  }
   try {
     return Convert(root, source, overridden);
   } catch (const YAML::Exception& e) {
@@ -649,7 +634,7 @@ ScenarioParams LoadScenarioWithController(const std::string& file_or_name,
   }
   if (FindController(controller) == nullptr) {
     throw ConfigError(ConfigError::Location{"--controller", 0, "controller"},
-                      fmt::format("unknown controller '{}' (valid: {})", controller,
+                      fmt::format("unknown controller '{}' (valid: {})", EchoValue(controller),
                                   ControllerKind::Registry().NameList()));
   }
   // A different controller starts from its own defaults; the overrides may then tune it.

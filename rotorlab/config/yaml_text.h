@@ -9,6 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include "rotorlab/config/config_error.h"
+
 namespace rotorlab::config_internal {
 
 // "a" + "b" -> "a.b"; "" + "b" -> "b".
@@ -31,13 +33,13 @@ inline bool IsUnder(std::string_view key, std::string_view prefix) {
   return next == '.' || next == '[';
 }
 
-// A node as a message shows it: 'text', a list, a mapping, null.
+// A node as a message shows it: 'text' (cut to kMaxEchoChars), a list, a mapping, null.
 inline std::string Describe(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Null:
       return "null";
     case YAML::NodeType::Scalar:
-      return fmt::format("'{}'", node.Scalar());
+      return fmt::format("'{}'", EchoValue(node.Scalar()));
     case YAML::NodeType::Sequence:
       return "a list";
     case YAML::NodeType::Map:

@@ -2,7 +2,7 @@
 # directory, so they read scenarios/, experiments/, tests/config/bad/ and docs/ directly.
 rotorlab_add_test(test_config
   SOURCES scenario_reader_test.cc bad_scenario_test.cc scenario_docs_test.cc builtin_test.cc
-          experiment_reader_test.cc
+          experiment_reader_test.cc bounded_input_test.cc
   DEPS config LABELS unit)
 rotorlab_add_test(test_io
   SOURCES io_test.cc log_format_doc_test.cc experiment_writer_test.cc

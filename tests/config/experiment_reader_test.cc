@@ -473,11 +473,24 @@ std::vector<BadExperiment> BadExperiments() {
       {"seed_zero", kHead + "seeds: [1, 0]\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
        "exp.yaml:2: seeds[1]: must be a positive integer, got 0$"},
       {"seed_negative", kHead + "seeds: [-2]\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
-       "exp.yaml:2: seeds[0]: expected a positive integer, got '-2'$"},
+       "exp.yaml:2: seeds[0]: expected a positive decimal integer (1 to 18446744073709551615), got "
+       "'-2'$"},
       {"seed_fraction", kHead + "seeds: [1.5]\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
-       "exp.yaml:2: seeds[0]: expected a positive integer, got '1.5'$"},
+       "exp.yaml:2: seeds[0]: expected a positive decimal integer (1 to 18446744073709551615), got "
+       "'1.5'$"},
       {"seed_quoted", kHead + "seeds: [\"3\"]\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
-       "exp.yaml:2: seeds[0]: expected a positive integer, got '3'$"},
+       "exp.yaml:2: seeds[0]: expected a positive decimal integer (1 to 18446744073709551615), got "
+       "'3'$"},
+      {"seed_hex", kHead + "seeds: [0x10]\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
+       "exp.yaml:2: seeds[0]: expected a positive decimal integer (1 to 18446744073709551615), "
+       "got '0x10'$"},
+      {"seed_plus", kHead + "seeds: [+3]\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
+       "exp.yaml:2: seeds[0]: expected a positive decimal integer (1 to 18446744073709551615), "
+       "got '+3'$"},
+      {"seed_overflow",
+       kHead + "seeds: [18446744073709551616]\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
+       "exp.yaml:2: seeds[0]: integer 18446744073709551616 out of range [1, "
+       "18446744073709551615]$"},
       {"seed_twice", kHead + "seeds: [1, 2, 1]\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
        "exp.yaml:2: seeds[2]: seed 1 is listed twice$"},
       {"seeds_empty", kHead + "seeds: []\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
