@@ -9,6 +9,7 @@
 #include <string>
 
 #include "commands.h"
+#include "integer_options.h"
 #include "rotorlab/io/file_writer.h"
 #include "rotorlab/report/gnuplot.h"
 #include "rotorlab/report/report.h"
@@ -74,7 +75,8 @@ void RegisterReport(CLI::App& app, int& exit_code) {
       "report", "Draw the figures and report.html of a complete experiment's output folder");
   cmd->add_option("dir", opt->dir, "the experiment's output folder (rotorlab run/reproduce --out)")
       ->required();
-  cmd->add_option("--jobs", opt->jobs, "gnuplot processes at once (default: all cores)");
+  AddDecimalOption(cmd, "--jobs", opt->jobs, "gnuplot processes at once (default: all cores)", 0,
+                   MaxOf<int>());
   cmd->add_option("--gnuplot", opt->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
   cmd->add_flag("--quiet", opt->quiet, "no summary line on stdout");
   cmd->callback([opt, &exit_code] {

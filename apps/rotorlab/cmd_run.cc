@@ -17,6 +17,7 @@
 
 #include "commands.h"
 #include "experiment_session.h"
+#include "integer_options.h"
 #include "rotorlab/config/builtin.h"
 #include "rotorlab/config/experiment_reader.h"
 
@@ -52,7 +53,8 @@ int RunExperimentCommand(const RunOptions& opt, const char* command) {
 
 void AddCommonOptions(CLI::App* cmd, RunOptions& opt) {
   AddSessionOptions(cmd, opt.session, "worker threads (default: all cores)");
-  cmd->add_option("--seeds", opt.seeds, "use seeds 1..N instead of the experiment's");
+  AddDecimalOption(cmd, "--seeds", opt.seeds, "use seeds 1..N instead of the experiment's", 1,
+                   MaxOf<int>());
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "integer_options.h"
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/control/controller_registry.h"
 #include "rotorlab/io/run_output.h"
@@ -21,20 +22,14 @@ namespace {
 struct SimulateOptions {
   std::string scenario;
   std::string controller;
-  std::optional<std::int64_t> seed;  // signed so that a negative value is caught, not wrapped
+  std::optional<std::uint64_t> seed;
   std::vector<std::string> overrides;
   std::string out_dir;
 };
 
 ScenarioParams LoadWithOptions(const SimulateOptions& opt) {
   ScenarioParams s = LoadScenarioWithController(opt.scenario, opt.controller, opt.overrides);
-  if (opt.seed) {
-    if (*opt.seed < 0) {
-      throw ConfigError(ConfigError::Location{"--seed", 0, "seed"},
-                        fmt::format("{} must be a non-negative integer", *opt.seed));
-    }
-    s.seed = static_cast<std::uint64_t>(*opt.seed);
-  }
+  if (opt.seed) s.seed = *opt.seed;
   return s;
 }
 
@@ -58,7 +53,8 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
       ->required();
   cmd->add_option("--controller", opt->controller,
                   "controller name (see `rotorlab list controllers`)");
-  cmd->add_option("--seed", opt->seed, "override the scenario's seed");
+  AddDecimalOption(cmd, "--seed", opt->seed, "override the scenario's seed", 0,
+                   MaxOf<std::uint64_t>());
   cmd->add_option("--set", opt->overrides,
                   "override a scenario key: dotted.key=value (repeatable)");
   cmd->add_option("--out", opt->out_dir, "output directory")->required();

@@ -18,6 +18,7 @@
 
 #include "commands.h"
 #include "experiment_session.h"
+#include "integer_options.h"
 #include "mpi_world.h"
 #include "rotorlab/config/config_error.h"
 #include "rotorlab/experiment/sweep.h"
@@ -180,7 +181,8 @@ void RegisterSweep(CLI::App& app, int& exit_code) {
   cmd->add_option("experiment", opt->experiment,
                   "experiment YAML file (docs/experiment-format.md) or a built-in name")
       ->required();
-  cmd->add_option("--seeds", opt->seeds, "seeds 1..N for every grid point")->required();
+  AddDecimalOption(cmd, "--seeds", opt->seeds, "seeds 1..N for every grid point", 1, MaxOf<int>())
+      ->required();
   cmd->add_option("--grid", opt->grid,
                   "a grid axis: dotted.key=v1,v2,... (repeatable; the points are the Cartesian "
                   "product, the first --grid varying slowest)");

@@ -42,10 +42,12 @@
 #include "cli_support.h"
 #include "commands.h"
 #include "experiment_session.h"
+#include "integer_options.h"
 #include "rotorlab/config/builtin.h"
 #include "rotorlab/config/comparability.h"
 #include "rotorlab/config/experiment_reader.h"
 #include "rotorlab/config/scenario_reader.h"
+#include "rotorlab/core/override_key.h"
 #include "rotorlab/experiment/tuning.h"
 #include "rotorlab/io/file_writer.h"
 #include "rotorlab/optim/minimizer_registry.h"
@@ -59,6 +61,8 @@ namespace fs = std::filesystem;
 
 constexpr int kExitInterrupted = 130;
 constexpr std::size_t kDefaultBudget = 200;
+// The most held-out seeds (as the experiment reader's seed count).
+constexpr int kMaxHoldout = 100000;
 
 struct TuneOptions {
   std::string experiment;
@@ -89,10 +93,6 @@ std::string Quote(std::string_view text) {
     out += c;
   }
   return out + "\"";
-}
-
-std::string OverrideKey(std::string_view text) {
-  return std::string(text.substr(0, text.find('=')));
 }
 
 // ---- reading the inputs ----
@@ -297,10 +297,12 @@ std::string TunedControllerYaml(const Problem& p, const TuneOptions& opt,
   const ControllerDefinition& def = p.definition.controllers[p.controller];
   if (def.controller) out += fmt::format("controller: {}\n", *def.controller);
   std::set<std::string> tuned;
-  for (const TuningParam& param : p.params) tuned.insert(param.key);
+  for (const TuningParam& param : p.params) tuned.insert(CanonicalOverrideKey(param.key));
   out += "set:\n";
   for (const std::string& o : def.set) {
-    if (!tuned.contains(OverrideKey(o))) out += fmt::format("  - {}\n", Quote(o));
+    if (!tuned.contains(CanonicalOverrideKey(OverrideKeyOf(o)))) {
+      out += fmt::format("  - {}\n", Quote(o));
+    }
   }
   for (const std::string& o : result.best_overrides) out += fmt::format("  - {}\n", Quote(o));
   return out;
@@ -608,13 +610,18 @@ void RegisterTune(CLI::App& app, int& exit_code) {
                   "what to minimise, e.g. 'mean(ise_pos) + 0.5*cvar(chattering)' (docs/tuning.md)")
       ->required();
   cmd->add_option("--method", opt->method, "pio (default) or an NLopt method: sbplx, crs2, ...");
-  cmd->add_option("--budget", opt->budget, "the most candidate evaluations (default 200)");
-  cmd->add_option("--optimizer-seed", opt->optimizer_seed,
-                  "seed of the optimiser's random draws (default 1; not a scenario seed)");
-  cmd->add_option("--seeds", opt->seeds, "tune on seeds 1..N instead of the experiment's");
-  cmd->add_option("--holdout", opt->holdout,
-                  "held-out seeds after the last tuning seed (default: as many as tuning seeds)");
-  cmd->add_option("--jobs", opt->jobs, "worker threads (default: all cores)");
+  AddDecimalOption(cmd, "--budget", opt->budget, "the most candidate evaluations (default 200)", 1,
+                   kMaxTuningBudget);
+  AddDecimalOption(cmd, "--optimizer-seed", opt->optimizer_seed,
+                   "seed of the optimiser's random draws (default 1; not a scenario seed)", 0,
+                   MaxOf<std::uint64_t>());
+  AddDecimalOption(cmd, "--seeds", opt->seeds, "tune on seeds 1..N instead of the experiment's", 1,
+                   MaxOf<int>());
+  AddDecimalOption(cmd, "--holdout", opt->holdout,
+                   "held-out seeds after the last tuning seed (default: as many as tuning seeds)",
+                   1, kMaxHoldout);
+  AddDecimalOption(cmd, "--jobs", opt->jobs, "worker threads (default: all cores)", 0,
+                   MaxOf<int>());
   cmd->add_option("--set", opt->overrides,
                   "override a scenario key in every run: dotted.key=value (repeatable)");
   cmd->add_option("--out", opt->out_dir, "output directory")->required();

@@ -15,6 +15,7 @@
 
 #include "cli_support.h"
 #include "commands.h"
+#include "integer_options.h"
 #include "progress.h"
 #include "rotorlab/config/scenario_reader.h"
 #include "rotorlab/experiment/runner.h"
@@ -459,7 +460,7 @@ int RunExperimentSession(const ExperimentPlan& plan, const SessionOptions& opt,
 
 void AddSessionOptions(CLI::App* cmd, SessionOptions& session, const std::string& jobs_help) {
   cmd->add_option("--out", session.out_dir, "output directory")->required();
-  cmd->add_option("--jobs", session.jobs, jobs_help);
+  AddDecimalOption(cmd, "--jobs", session.jobs, jobs_help, 0, MaxOf<int>());
   cmd->add_option("--set", session.overrides,
                   "override a scenario key in every run: dotted.key=value (repeatable)");
   cmd->add_flag("--logs", session.logs, "also write each run's log.csv under DIR/runs/");

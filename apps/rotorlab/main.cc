@@ -4,6 +4,7 @@
 #include <cstring>
 #include <exception>
 #include <string>
+#include <string_view>
 #include <vector>
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -14,6 +15,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "rotorlab/config/config_error.h"
 #include "rotorlab/plugin/plugin_loader.h"
 #include "rotorlab/version.h"
 #include "rotorlab_version.h"
@@ -48,6 +50,32 @@ void LoadPlugins(int argc, char** argv) {
       rotorlab::LoadPlugin(arg.substr(std::strlen("--plugin=")));
     }
   }
+}
+
+// "list, describe, validate, ...": the subcommands, in the order --help shows them.
+std::string CommandNames(const CLI::App& app) {
+  std::string out;
+  for (const CLI::App* cmd : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (!out.empty()) out += ", ";
+    out += cmd->get_name();
+  }
+  return out;
+}
+
+// The first word of the command line that is not an option (nor --plugin's PATH): the command.
+// Empty when there is none.
+std::string CommandWord(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--") return i + 1 < argc ? argv[i + 1] : "";
+    if (arg == "--plugin") {
+      ++i;
+      continue;
+    }
+    if (!arg.empty() && arg[0] == '-') continue;
+    return std::string(arg);
+  }
+  return "";
 }
 
 }  // namespace
@@ -88,12 +116,26 @@ int main(int argc, char** argv) {
   rotorlab::cli::RegisterMerge(app, exit_code);
   rotorlab::cli::RegisterReport(app, exit_code);
   rotorlab::cli::RegisterView(app, exit_code);
+  // CLI11 would answer `rotorlab bogus` with only "A subcommand is required".
+  const std::string word = CommandWord(argc, argv);
+  if (!word.empty() &&
+      app.get_subcommands([&](const CLI::App* cmd) { return cmd->check_name(word); }).empty()) {
+    fmt::print(stderr, "rotorlab: unknown command '{}'; commands: {}\n", rotorlab::EchoValue(word),
+               CommandNames(app));
+    return rotorlab::cli::kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // Usage errors are bad input: one line naming the problem, exit 2.
+    if (word.empty() && app.get_subcommands().empty() &&
+        dynamic_cast<const CLI::RequiredError*>(&e) != nullptr) {
+      fmt::print(stderr, "rotorlab: a command is required; commands: {} (rotorlab --help)\n",
+                 CommandNames(app));
+      return rotorlab::cli::kExitBadInput;
+    }
     fmt::print(stderr, "rotorlab: {}\n", e.what());
     if (e.get_exit_code() == 0) return 0;
     return rotorlab::cli::kExitBadInput;

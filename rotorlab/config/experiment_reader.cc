@@ -901,7 +901,12 @@ class ExperimentReader {
       }
     }
     const Entry* budget = FindEntry(entries, "budget");
-    t.budget = static_cast<std::size_t>(ReadPositive(budget->value, JoinKey(key, "budget")));
+    const std::uint64_t budget_value = ReadPositive(budget->value, JoinKey(key, "budget"));
+    if (budget_value > kMaxTuningBudget) {
+      Fail(budget->value, JoinKey(key, "budget"),
+           fmt::format("{} must be in [1, {}]", budget_value, kMaxTuningBudget));
+    }
+    t.budget = static_cast<std::size_t>(budget_value);
     if (const Entry* e = FindEntry(entries, "optimizer_seed")) {
       t.optimizer_seed = ReadPositive(e->value, JoinKey(key, "optimizer_seed"));
     }

@@ -124,6 +124,10 @@ std::vector<std::string> CandidateOverrides(std::span<const TuningParam> params,
 
 inline constexpr double kFailurePenalty = 1e9;
 
+// The largest budget (`--budget`, a tuning block's `budget`; docs/tuning.md): every evaluation's
+// history is kept in memory, so a typo of a budget must not reserve it.
+inline constexpr std::size_t kMaxTuningBudget = 1000000;
+
 struct CandidateScore {
   double objective = 0.0;  // finite: the expression's value, or the failure penalty
   bool failed = false;

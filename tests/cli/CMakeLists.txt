@@ -1,5 +1,6 @@
 # End-to-end tests of the CLI binary: exit codes, output files, determinism of log.csv.
-rotorlab_add_test(test_cli SOURCES cli_test.cc replay_cli_test.cc DEPS core LABELS integration)
+rotorlab_add_test(test_cli SOURCES cli_test.cc replay_cli_test.cc exact_numbers_cli_test.cc DEPS core
+                  LABELS integration)
 target_compile_definitions(test_cli PRIVATE ROTORLAB_CLI="$<TARGET_FILE:rotorlab>")
 add_dependencies(test_cli rotorlab)
 # `rotorlab run` / `reproduce`: outputs, --jobs determinism, interrupt + --resume, bad input.

@@ -12,12 +12,16 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "rotorlab/config/command_reader.h"
 #include "rotorlab/config/config_error.h"
 #include "rotorlab/config/experiment_reader.h"
+#include "rotorlab/config/read_text.h"
 #include "rotorlab/config/scenario_reader.h"
+#include "rotorlab/config/yaml_document.h"
 #include "rotorlab/control/controller_registry.h"
 
 namespace rotorlab {
@@ -79,6 +83,8 @@ TEST(BoundedInput, FifoIsNamedAsOneAndNeverWaitedOn) {
             fifo.string() + ": cannot read: is a FIFO (named pipe), not a regular file");
   EXPECT_EQ(ErrorOf([&] { LoadExperimentFile(fifo); }),
             fifo.string() + ": cannot read: is a FIFO (named pipe), not a regular file");
+  EXPECT_EQ(ErrorOf([&] { LoadRotorCommands(fifo, 1.0); }),
+            fifo.string() + ": cannot read: is a FIFO (named pipe), not a regular file");
 }
 
 TEST(BoundedInput, DeviceIsNamedAsOne) {
@@ -114,6 +120,13 @@ TEST(BoundedInput, ExperimentEntriesRefuseDevicesAndFifos) {
   const std::string fifo_error = ErrorOf([&] { LoadExperimentFile(exp); });
   EXPECT_TRUE(Contains(fifo_error, "scenarios[0].file: cannot read scenario file '")) << fifo_error;
   EXPECT_TRUE(Contains(fifo_error, "is a FIFO (named pipe), not a regular file")) << fifo_error;
+
+  // A folder used to read as an "empty scenario file".
+  fs::create_directories(dir.path() / "folder.yaml");
+  const fs::path exp_dir = dir.Write(
+      "exp_dir.yaml", "name: e\nscenarios:\n  - {file: folder.yaml}\ncontrollers: [smc]\n");
+  const std::string dir_error = ErrorOf([&] { LoadExperimentFile(exp_dir); });
+  EXPECT_TRUE(Contains(dir_error, "folder.yaml': is a directory, not a file")) << dir_error;
 
   if (!fs::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero on this machine";
   const fs::path exp2 = dir.Write(
@@ -290,6 +303,22 @@ TEST(BoundedInput, ForeignFileIsNotPrinted) {
   EXPECT_LT(error.size(), 400u) << error;
   EXPECT_FALSE(Contains(error, "user49")) << error;
   EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+}
+
+// The limits are contracts: docs/scenario-format.md "Limits" states the values the code holds.
+TEST(BoundedInput, LimitsAreTheDocumentedOnes) {
+  std::ifstream in("docs/scenario-format.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string doc = text.str();
+  ASSERT_FALSE(doc.empty());
+  EXPECT_TRUE(Contains(
+      doc, fmt::format("| file size | {} for YAML files, {} for a",
+                       config_internal::FormatByteLimit(config_internal::kMaxYamlFileBytes),
+                       config_internal::FormatByteLimit(config_internal::kMaxCommandFileBytes))));
+  EXPECT_TRUE(Contains(doc, fmt::format("| nesting | {} levels of mappings and lists",
+                                        config_internal::kMaxYamlDepth)));
+  EXPECT_TRUE(Contains(doc, fmt::format("| echoed values | {} characters |", kMaxEchoChars)));
 }
 
 }  // namespace

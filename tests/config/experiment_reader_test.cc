@@ -464,6 +464,13 @@ std::vector<BadExperiment> BadExperiments() {
                       "      {objective: mean(ise_pos), budget: 2, seeds: [5], params: {smc: "
                       "[controller.x.k=0.1:2]}}"}),
        "exp.yaml:7: studies[0].tuning.budget: 2 is below the "},
+      // Issue 18: a budget typo (or 2^64-1) used to end in vector::reserve.
+      {"tuning_budget_too_large",
+       kHead + Lines({"studies:", "  - name: a", "    scenarios: [s1-paper]",
+                      "    controllers: [smc]", "    tuning:",
+                      "      {objective: mean(ise_pos), budget: 18446744073709551615, seeds: [5], "
+                      "params: {smc: [controller.x.k=0.1:2]}}"}),
+       "exp.yaml:7: studies[0].tuning.budget: 18446744073709551615 must be in [1, 1000000]$"},
       {"study_missing_controllers", kHead + "studies:\n  - {name: a, scenarios: [s1-paper]}\n",
        "exp.yaml:3: studies[0]: missing required key 'controllers'$"},
       {"baseline_not_a_label",
