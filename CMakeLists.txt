@@ -16,6 +16,8 @@ option(ROTORLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 # The Python package (python/, docs/python.md); never under the sanitizers (an instrumented
 # extension cannot be loaded into an uninstrumented interpreter).
 option(ROTORLAB_BUILD_PYTHON "Build the rotorlab Python module (pybind11, NumPy)" ON)
+# The libFuzzer targets of fuzz/ (docs/fuzzing.md; clang, the `fuzz` preset, `make fuzz`).
+option(ROTORLAB_FUZZ "Build the libFuzzer targets of fuzz/ (clang)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -56,6 +58,9 @@ if(ROTORLAB_BUILD_PYTHON AND NOT ROTORLAB_SANITIZE)
   add_subdirectory(python)
 endif()
 add_subdirectory(bench EXCLUDE_FROM_ALL)
+if(ROTORLAB_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(ROTORLAB_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

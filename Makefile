@@ -1,5 +1,5 @@
 # The two commands a new user needs: `make run` and `make test`. Everything else is a convenience.
-.PHONY: all setup configure build run test test-asan bench install format clean
+.PHONY: all setup configure build run test test-asan fuzz bench install format clean
 
 JOBS ?= $(shell nproc)
 BUILD_DIR := build
@@ -41,6 +41,14 @@ test-asan: setup
 	@cmake --build build-asan -j $(JOBS) --target rotorlab_unit_tests
 	@ctest --preset asan-ubsan -j $(JOBS)
 
+# The libFuzzer targets of fuzz/ (docs/fuzzing.md): their own clang build (build-fuzz, the `fuzz`
+# preset), then each target for FUZZ_SECONDS seconds; exits 1 when one finds a crash.
+FUZZ_SECONDS ?= 30
+fuzz: setup
+	@cmake --preset fuzz >/dev/null
+	@cmake --build build-fuzz -j $(JOBS) --target rotorlab_fuzzers
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) scripts/fuzz build-fuzz
+
 # Installs the library, headers, CLI, shipped scenarios, CMake package and pkg-config file under
 # PREFIX (README "Install"): `make install PREFIX=$HOME/.local`.
 PREFIX ?= /usr/local
@@ -51,4 +59,4 @@ format:
 	@clang-format -i $$(git ls-files '*.h' '*.cc')
 
 clean:
-	rm -rf build build-dev build-asan
+	rm -rf build build-dev build-asan build-fuzz

@@ -1,5 +1,10 @@
 # Warnings as errors on our own targets only; third-party headers come in as SYSTEM includes.
 set(ROTORLAB_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wshadow)
+# The fuzz build (fuzz/, clang) keeps the warnings but not -Werror: the GCC builds enforce them,
+# and a clang-only warning must not stop a fuzzing run.
+if(ROTORLAB_FUZZ)
+  list(REMOVE_ITEM ROTORLAB_WARNINGS -Werror)
+endif()
 
 function(rotorlab_target_defaults target)
   target_compile_options(${target} PRIVATE ${ROTORLAB_WARNINGS})

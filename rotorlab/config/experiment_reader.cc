@@ -798,7 +798,9 @@ class ExperimentReader {
       }
       auto& slot = by_controller[static_cast<std::size_t>(pos - controllers.begin())];
       if (slot) Fail(it->first, lkey, fmt::format("cell '{}' is given twice", label));
-      const YAML::Node& levels = it->second;
+      // A copy (a Node is a handle): `it->second` belongs to a proxy that dies with this statement,
+      // so a reference would dangle (found by fuzz_experiment_reader: stack-use-after-scope).
+      const YAML::Node levels = it->second;
       if (!levels.IsSequence() || levels.size() != design.factors.size()) {
         Fail(levels, lkey,
              fmt::format("expected a list of {} levels (one per factor: {}), got {}",

@@ -713,7 +713,9 @@ RunRecord RunRecordFromJson(const json& in) {
   const json& metrics = Field(in, "metrics");
   if (!metrics.is_object()) Fail("field 'metrics' must be an object");
   const std::span<const MetricInfo> table = MetricTable();
-  for (const auto& [name, value] : metrics.items()) {
+  for (const auto& item : metrics.items()) {
+    // Not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
+    const std::string& name = item.key();
     const bool known = std::any_of(table.begin(), table.end(),
                                    [&](const MetricInfo& m) { return m.name == name; });
     if (!known) {

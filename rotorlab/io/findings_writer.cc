@@ -506,8 +506,11 @@ void WriteComparability(std::string& out, const json& summary, const json& study
   std::vector<std::string> shown;
   std::size_t family_keys = 0;
   for (const auto& [key, values] : comp.items()) {
-    const bool everywhere = std::all_of(controllers.begin(), controllers.end(),
-                                        [&](const std::string& c) { return values.contains(c); });
+    // A reference, not the binding itself: clang 14 (the fuzz build) cannot capture a binding.
+    const auto& by_controller = values;
+    const bool everywhere =
+        std::all_of(controllers.begin(), controllers.end(),
+                    [&](const std::string& c) { return by_controller.contains(c); });
     if (!everywhere && key.starts_with("controller.") && key != "controller.name") {
       ++family_keys;
     } else {

@@ -7,3 +7,6 @@ rotorlab_add_test(test_config
 rotorlab_add_test(test_io
   SOURCES io_test.cc log_format_doc_test.cc experiment_writer_test.cc
   DEPS io LABELS unit EDGE)
+# The inputs the fuzz targets of fuzz/ crashed with (fuzz/regressions/, docs/fuzzing.md), fed to
+# their readers; not EDGE, so the sanitizer build runs them too.
+rotorlab_add_test(test_fuzz_regressions SOURCES fuzz_regression_test.cc DEPS io LABELS unit)
