@@ -128,6 +128,11 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
     return app.exit(e);
+  } catch (const rotorlab::ConfigError& e) {
+    // An option's value refused while parsing (integer_options.h): bad input, in the one-line
+    // form every other bad input has.
+    fmt::print(stderr, "{}\n", e.what());
+    return rotorlab::cli::kExitBadInput;
   } catch (const CLI::ParseError& e) {
     // Usage errors are bad input: one line naming the problem, exit 2.
     if (word.empty() && app.get_subcommands().empty() &&

@@ -18,6 +18,7 @@
 #include <condition_variable>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -577,10 +578,14 @@ py::dict RunExperiment(const std::string& experiment, std::optional<int> seed_co
                        const std::vector<std::string>& overrides, std::optional<std::string> out,
                        bool overwrite,
                        const std::vector<std::pair<std::string, py::object>>& extra) {
-  if (jobs < 0)
-    RaiseConfigError(fmt::format("--jobs: jobs: {} must be at least 1 (0 = all cores)", jobs));
+  // The CLI's messages for the same values (apps/rotorlab/integer_options.h).
+  if (jobs < 0) {
+    RaiseConfigError(fmt::format("--jobs: {} is out of range: valid values are 0 to {}", jobs,
+                                 std::numeric_limits<int>::max()));
+  }
   if (seed_count && *seed_count < 1) {
-    RaiseConfigError(fmt::format("--seeds: seeds: {} must be at least 1", *seed_count));
+    RaiseConfigError(fmt::format("--seeds: {} is out of range: valid values are 1 to {}",
+                                 *seed_count, std::numeric_limits<int>::max()));
   }
   ExperimentLoadOptions load;
   load.seed_count = seed_count;

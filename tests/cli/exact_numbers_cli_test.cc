@@ -43,16 +43,16 @@ TEST_F(ExactNumbersCli, SeedRefusesHexSignsFractionsAndOverflow) {
   const fs::path out = dir_ / "out";
   const std::string syntax = "' is not a decimal integer from 0 to 18446744073709551615\n";
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"0x10", "rotorlab: --seed: '0x10" + syntax},
-      {"-1", "rotorlab: --seed: '-1" + syntax},
-      {"+3", "rotorlab: --seed: '+3" + syntax},
-      {"1.5", "rotorlab: --seed: '1.5" + syntax},
-      {"1e3", "rotorlab: --seed: '1e3" + syntax},
+      {"0x10", "--seed: '0x10" + syntax},
+      {"-1", "--seed: -1 is out of range: valid values are 0 to 18446744073709551615\n"},
+      {"+3", "--seed: '+3" + syntax},
+      {"1.5", "--seed: '1.5" + syntax},
+      {"1e3", "--seed: '1e3" + syntax},
       {"18446744073709551616",
-       "rotorlab: --seed: 18446744073709551616 is out of range: valid values are 0 to "
+       "--seed: 18446744073709551616 is out of range: valid values are 0 to "
        "18446744073709551615\n"},
       {"99999999999999999999999",
-       "rotorlab: --seed: 99999999999999999999999 is out of range: valid values are 0 to "
+       "--seed: 99999999999999999999999 is out of range: valid values are 0 to "
        "18446744073709551615\n"},
   };
   for (const auto& [value, expected] : cases) {
@@ -115,13 +115,13 @@ TEST_F(ExactNumbersCli, EveryIntegerOptionIsExactAndNamed) {
       const Result r = Run(command);
       EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.err;
       EXPECT_EQ(Lines(r.err), 1) << command << "\n" << r.err;
-      const std::string expected = value.starts_with("9999")
-                                       ? "rotorlab: " + c.option + ": " + value +
-                                             " is out of range: valid values are " + c.range + "\n"
-                                       : "rotorlab: " + c.option + ": '" + value +
-                                             "' is not a decimal integer from " +
-                                             c.range.substr(0, c.range.find(' ')) + " to " +
-                                             c.range.substr(c.range.rfind(' ') + 1) + "\n";
+      const bool out_of_range = value.starts_with("9999") || value.starts_with("-");
+      const std::string expected =
+          out_of_range
+              ? c.option + ": " + value + " is out of range: valid values are " + c.range + "\n"
+              : c.option + ": '" + value + "' is not a decimal integer from " +
+                    c.range.substr(0, c.range.find(' ')) + " to " +
+                    c.range.substr(c.range.rfind(' ') + 1) + "\n";
       EXPECT_EQ(r.err, expected) << command;
       EXPECT_FALSE(fs::exists(dir_ / "out")) << command;
     }

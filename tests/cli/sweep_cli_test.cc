@@ -202,8 +202,8 @@ TEST_F(SweepCli, BadGridOrShardIsOneLineAndExitTwo) {
       {"--shard 0/2", "--shard: '0/2': I must be in [1, 2]"},
       {"--shard 3/2", "--shard: '3/2': I must be in [1, 2]"},
       {"--shard 2", "--shard: '2': expected I/N"},
-      {"--seeds 0", "rotorlab: --seeds: 0 is out of range: valid values are 1 to 2147483647"},
-      {"--seeds 0x10", "rotorlab: --seeds: '0x10' is not a decimal integer from 1 to 2147483647"},
+      {"--seeds 0", "--seeds: 0 is out of range: valid values are 1 to 2147483647"},
+      {"--seeds 0x10", "--seeds: '0x10' is not a decimal integer from 1 to 2147483647"},
   };
   for (const auto& [flags, expected] : cases) {
     const std::string seeds = flags.starts_with("--seeds") ? "" : " --seeds 2";

@@ -190,15 +190,14 @@ TEST_F(TuneCli, BadParamsAndObjectivesGetOneLineAndExitTwo) {
       {tune(good, "ise_pos", "--budget 5"),
        "--budget: 5 is below the 10 evaluations pio needs for 1 parameter"},
       {tune(good, "ise_pos", "--holdout 0"),
-       "rotorlab: --holdout: 0 is out of range: valid values are 1 to 100000"},
+       "--holdout: 0 is out of range: valid values are 1 to 100000"},
       // Issue 18: -1 became 2^64-1 (--optimizer-seed) or a vector::reserve failure (--budget).
       {tune(good, "ise_pos", "--optimizer-seed -1"),
-       "rotorlab: --optimizer-seed: '-1' is not a decimal integer from 0 to "
-       "18446744073709551615"},
+       "--optimizer-seed: -1 is out of range: valid values are 0 to 18446744073709551615"},
       {tune(good, "ise_pos", "--budget -1"),
-       "rotorlab: --budget: '-1' is not a decimal integer from 1 to 1000000"},
+       "--budget: -1 is out of range: valid values are 1 to 1000000"},
       {tune(good, "ise_pos", "--budget 1000001"),
-       "rotorlab: --budget: 1000001 is out of range: valid values are 1 to 1000000"},
+       "--budget: 1000001 is out of range: valid values are 1 to 1000000"},
       {Run("tune " + exp + " --controller smc --param " + good + " --objective ise_pos --out " +
            out),
        "--controller: 'smc' is not a controller label of " + exp + "; labels: smc-detuned"},
