@@ -1,5 +1,5 @@
 #pragma once
-// Integer options parsed exactly (docs/cli.md "Numbers"): decimal digits only, no sign, hex,
+// Integer options parsed exactly (README "The command line"): decimal digits only, no sign, hex,
 // fraction, exponent or spaces, within [min, max]. CLI11's own conversion accepts 0x10, -1 (then
 // wrapped into an unsigned) and clamps an overflow; these options take the text and parse it here.
 // Anything else is bad input (a ConfigError, one line, exit 2) naming the option and the range:

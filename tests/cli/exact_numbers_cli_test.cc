@@ -1,7 +1,7 @@
 // Issue 18 §7, exact numbers: every integer option of every command is decimal digits only, in its
-// documented range, else exit 2 with one line naming the option and the range (docs/cli.md
-// "Numbers"); seeds span the whole unsigned 64-bit range and `--seed N` equals `--set seed=N`.
-// Also: an unknown command is named, with the list of commands.
+// documented range, else exit 2 with one line naming the option and the range (README
+// "The command line"); seeds span the whole unsigned 64-bit range and `--seed N` equals `--set
+// seed=N`. Also: an unknown command is named, with the list of commands.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
