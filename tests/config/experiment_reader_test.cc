@@ -464,6 +464,13 @@ std::vector<BadExperiment> BadExperiments() {
                       "      {objective: mean(ise_pos), budget: 2, seeds: [5], params: {smc: "
                       "[controller.x.k=0.1:2]}}"}),
        "exp.yaml:7: studies[0].tuning.budget: 2 is below the "},
+      // Issue 18: a budget typo (or 2^64-1) used to end in vector::reserve.
+      {"tuning_budget_too_large",
+       kHead + Lines({"studies:", "  - name: a", "    scenarios: [s1-paper]",
+                      "    controllers: [smc]", "    tuning:",
+                      "      {objective: mean(ise_pos), budget: 18446744073709551615, seeds: [5], "
+                      "params: {smc: [controller.x.k=0.1:2]}}"}),
+       "exp.yaml:7: studies[0].tuning.budget: 18446744073709551615 must be in [1, 1000000]$"},
       {"study_missing_controllers", kHead + "studies:\n  - {name: a, scenarios: [s1-paper]}\n",
        "exp.yaml:3: studies[0]: missing required key 'controllers'$"},
       {"baseline_not_a_label",
@@ -473,11 +480,24 @@ std::vector<BadExperiment> BadExperiments() {
       {"seed_zero", kHead + "seeds: [1, 0]\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
        "exp.yaml:2: seeds[1]: must be a positive integer, got 0$"},
       {"seed_negative", kHead + "seeds: [-2]\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
-       "exp.yaml:2: seeds[0]: expected a positive integer, got '-2'$"},
+       "exp.yaml:2: seeds[0]: expected a positive decimal integer (1 to 18446744073709551615), got "
+       "'-2'$"},
       {"seed_fraction", kHead + "seeds: [1.5]\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
-       "exp.yaml:2: seeds[0]: expected a positive integer, got '1.5'$"},
+       "exp.yaml:2: seeds[0]: expected a positive decimal integer (1 to 18446744073709551615), got "
+       "'1.5'$"},
       {"seed_quoted", kHead + "seeds: [\"3\"]\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
-       "exp.yaml:2: seeds[0]: expected a positive integer, got '3'$"},
+       "exp.yaml:2: seeds[0]: expected a positive decimal integer (1 to 18446744073709551615), got "
+       "'3'$"},
+      {"seed_hex", kHead + "seeds: [0x10]\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
+       "exp.yaml:2: seeds[0]: expected a positive decimal integer (1 to 18446744073709551615), "
+       "got '0x10'$"},
+      {"seed_plus", kHead + "seeds: [+3]\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
+       "exp.yaml:2: seeds[0]: expected a positive decimal integer (1 to 18446744073709551615), "
+       "got '+3'$"},
+      {"seed_overflow",
+       kHead + "seeds: [18446744073709551616]\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
+       "exp.yaml:2: seeds[0]: integer 18446744073709551616 out of range [1, "
+       "18446744073709551615]$"},
       {"seed_twice", kHead + "seeds: [1, 2, 1]\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
        "exp.yaml:2: seeds[2]: seed 1 is listed twice$"},
       {"seeds_empty", kHead + "seeds: []\nscenarios: [s1-paper]\ncontrollers: [smc]\n",
