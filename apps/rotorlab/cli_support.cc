@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <limits>
 
+#include "commands.h"
 #include "rotorlab/core/sim_log.h"
+#include "rotorlab/io/output_folder.h"
 #include "rotorlab/sim/gain_check.h"
 #include "rotorlab/sim/run_memory.h"
 
@@ -92,6 +94,21 @@ std::string RunMemoryShortfall(const ScenarioParams& scenario, std::uint64_t run
       "{}, more than the {} this process may use (physical memory, or ulimit -v); shorten "
       "horizon_s or lower rates.log_hz{}",
       who, FormatBytes(limit), runs_at_once > 1 ? " or --jobs" : "");
+}
+
+std::unique_ptr<io::OutputFolder> OpenOutputFolder(
+    std::string_view command, int& exit_code,
+    const std::function<std::unique_ptr<io::OutputFolder>()>& open) {
+  try {
+    return open();
+  } catch (const io::FolderRefused& e) {
+    fmt::print(stderr, "rotorlab {}: {}\n", command, e.what());
+    exit_code = kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "rotorlab {}: {}\n", command, e.what());
+    exit_code = kExitFailure;
+  }
+  return nullptr;
 }
 
 std::atomic<bool>& StopOnSignal::Flag() {

@@ -4,12 +4,17 @@
 #include <atomic>
 #include <cstdint>
 #include <exception>
+#include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace rotorlab {
 struct ScenarioParams;
+namespace io {
+class OutputFolder;
+}  // namespace io
 }  // namespace rotorlab
 
 namespace rotorlab::cli {
@@ -39,6 +44,12 @@ std::string RunMemoryShortfall(const ScenarioParams& scenario, std::uint64_t run
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// Opens a command's output folder with `open` (io/output_folder.h). A refusal is printed as
+// "rotorlab COMMAND: reason" and sets `exit_code` to 2, any other failure to 1; null then.
+std::unique_ptr<io::OutputFolder> OpenOutputFolder(
+    std::string_view command, int& exit_code,
+    const std::function<std::unique_ptr<io::OutputFolder>()>& open);
 
 // While one is alive, SIGINT, SIGTERM, SIGHUP and SIGUSR1 set Flag() (runners poll it and stop
 // after the runs in flight, so finished results are kept); a second signal ends the process the

@@ -187,21 +187,15 @@ int MergeCommand(const MergeOptions& opt) {
 
   // The output folder, locked from here to the end (io/output_folder.h): never a shard folder, one
   // inside a shard or holding one, never a folder rotorlab did not make.
-  std::unique_ptr<io::OutputFolder> folder;
-  try {
-    io::FolderRequest request;
-    request.kind = "merge";
-    request.config_hash = sweep->plan.config_hash;
-    request.overwrite = opt.overwrite;
-    for (const std::string& dir : opt.dirs) request.inputs.emplace_back(dir);
-    folder = io::OutputFolder::Open(out, request);
-  } catch (const io::FolderRefused& e) {
-    fmt::print(stderr, "rotorlab merge: {}\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "rotorlab merge: {}\n", e.what());
-    return kExitFailure;
-  }
+  io::FolderRequest request;
+  request.kind = "merge";
+  request.config_hash = sweep->plan.config_hash;
+  request.overwrite = opt.overwrite;
+  for (const std::string& dir : opt.dirs) request.inputs.emplace_back(dir);
+  int exit_code = kExitOk;
+  const std::unique_ptr<io::OutputFolder> folder =
+      OpenOutputFolder("merge", exit_code, [&] { return io::OutputFolder::Open(out, request); });
+  if (!folder) return exit_code;
 
   try {
     const std::string started = UtcNow();

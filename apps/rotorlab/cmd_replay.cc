@@ -60,18 +60,10 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
       return;
     }
     // The folder first, so that a refused one costs no simulation (io/output_folder.h).
-    std::unique_ptr<io::OutputFolder> folder;
-    try {
-      folder = io::OpenRunFolder(opt->out_dir, {opt->scenario, opt->commands});
-    } catch (const io::FolderRefused& e) {
-      fmt::print(stderr, "rotorlab replay: {}\n", e.what());
-      exit_code = kExitBadInput;
-      return;
-    } catch (const std::exception& e) {
-      fmt::print(stderr, "rotorlab replay: {}\n", e.what());
-      exit_code = kExitFailure;
-      return;
-    }
+    const std::unique_ptr<io::OutputFolder> folder = OpenOutputFolder("replay", exit_code, [&] {
+      return io::OpenRunFolder(opt->out_dir, {opt->scenario, opt->commands});
+    });
+    if (!folder) return;
     SimLog log;
     const SimResult result = Replay(scenario, commands, log);
     try {

@@ -79,18 +79,9 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
       return;
     }
     // The folder first, so that a refused one costs no simulation (io/output_folder.h).
-    std::unique_ptr<io::OutputFolder> folder;
-    try {
-      folder = io::OpenRunFolder(opt->out_dir, {opt->scenario});
-    } catch (const io::FolderRefused& e) {
-      fmt::print(stderr, "rotorlab simulate: {}\n", e.what());
-      exit_code = kExitBadInput;
-      return;
-    } catch (const std::exception& e) {
-      fmt::print(stderr, "rotorlab simulate: {}\n", e.what());
-      exit_code = kExitFailure;
-      return;
-    }
+    const std::unique_ptr<io::OutputFolder> folder = OpenOutputFolder(
+        "simulate", exit_code, [&] { return io::OpenRunFolder(opt->out_dir, {opt->scenario}); });
+    if (!folder) return;
     const auto trajectory = MakeTrajectory(scenario.trajectory);
     const FeasibilityReport feasibility =
         CheckFeasibility(*trajectory, scenario.airframe, scenario.horizon_s);

@@ -454,21 +454,15 @@ int TuneCommand(const TuneOptions& opt) {
 
   // The output folder, locked to the end (io/output_folder.h): never one rotorlab did not make
   // (a folder holding the user's experiment.yaml and scenarios/), never the experiment file's.
-  std::unique_ptr<io::OutputFolder> folder;
-  try {
-    io::FolderRequest request;
-    request.kind = "tune";
-    request.config_hash = p.definition.plan.config_hash;
-    request.overwrite = opt.overwrite;
-    if (fs::exists(opt.experiment)) request.inputs.emplace_back(opt.experiment);
-    folder = io::OutputFolder::Open(out, request);
-  } catch (const io::FolderRefused& e) {
-    fmt::print(stderr, "rotorlab tune: {}\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "rotorlab tune: {}\n", e.what());
-    return kExitFailure;
-  }
+  io::FolderRequest request;
+  request.kind = "tune";
+  request.config_hash = p.definition.plan.config_hash;
+  request.overwrite = opt.overwrite;
+  if (fs::exists(opt.experiment)) request.inputs.emplace_back(opt.experiment);
+  int exit_code = kExitOk;
+  const std::unique_ptr<io::OutputFolder> folder =
+      OpenOutputFolder("tune", exit_code, [&] { return io::OutputFolder::Open(out, request); });
+  if (!folder) return exit_code;
 
   const int jobs = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::thread::hardware_concurrency());
   const std::string started = UtcNow();
