@@ -21,3 +21,11 @@ add_subdirectory(install)
 if(TARGET rotorlab_python)
   add_subdirectory(python)
 endif()
+
+# `make fuzz`'s runner refuses a FUZZ_SECONDS that libFuzzer would read as "for ever" (issue 18 §9):
+# one line, exit 2, before it looks for the fuzz build.
+add_test(NAME FuzzScript.RefusesAFuzzSecondsThatIsNotAWholeNumberOfSeconds
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_script_test.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(FuzzScript.RefusesAFuzzSecondsThatIsNotAWholeNumberOfSeconds
+                     PROPERTIES LABELS unit)
